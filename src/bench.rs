@@ -6,87 +6,12 @@
 //!   fully cached pipeline, as a user sees them (a fresh process each time);
 //! - every step's compute time, from one forced run of the whole pipeline with
 //!   one job at a time in a scratch copy of the project;
-//! - special cases registered by steps ([`crate::steps::bench_cases`]), such as
+//! - special cases registered by steps ([`crate::bench_cases`]), such as
 //!   polynomial chaos against Monte Carlo at equal accuracy.
 
-use crate::pipeline::{Engine, Outcome, Pipeline, Registry, RunOptions, SilentReporter};
+use mavpc_engine::bench::{median_seconds, Measurement};
+use mavpc_engine::{Engine, Outcome, Pipeline, Registry, RunOptions, SilentReporter};
 use std::path::{Path, PathBuf};
-use std::time::Instant;
-
-/// One measured quantity and the target it is held against.
-#[derive(Debug, Clone)]
-pub struct Measurement {
-    pub what: String,
-    pub value: f64,
-    pub unit: &'static str,
-    /// The target's upper bound (`value ≤ target` passes), or lower bound when
-    /// `at_least` is set.
-    pub target: Option<f64>,
-    pub at_least: bool,
-}
-
-impl Measurement {
-    pub fn at_most(what: impl Into<String>, value: f64, unit: &'static str, target: f64) -> Self {
-        Self {
-            what: what.into(),
-            value,
-            unit,
-            target: Some(target),
-            at_least: false,
-        }
-    }
-
-    pub fn at_least(what: impl Into<String>, value: f64, unit: &'static str, target: f64) -> Self {
-        Self {
-            what: what.into(),
-            value,
-            unit,
-            target: Some(target),
-            at_least: true,
-        }
-    }
-
-    pub fn info(what: impl Into<String>, value: f64, unit: &'static str) -> Self {
-        Self {
-            what: what.into(),
-            value,
-            unit,
-            target: None,
-            at_least: false,
-        }
-    }
-
-    fn verdict(&self) -> &'static str {
-        match self.target {
-            None => "",
-            Some(t)
-                if (self.at_least && self.value >= t) || (!self.at_least && self.value <= t) =>
-            {
-                "meets"
-            }
-            Some(_) => "MISSES",
-        }
-    }
-}
-
-/// A benchmark contributed by a step module: it gets the project root (with the
-/// shipped data) and returns its measurements.
-pub struct BenchCase {
-    pub name: &'static str,
-    pub run: fn(&Path) -> anyhow::Result<Vec<Measurement>>,
-}
-
-/// Median of `n` timings of `f`, in seconds.
-pub fn median_seconds(n: usize, mut f: impl FnMut() -> anyhow::Result<()>) -> anyhow::Result<f64> {
-    let mut t = Vec::with_capacity(n);
-    for _ in 0..n.max(1) {
-        let t0 = Instant::now();
-        f()?;
-        t.push(t0.elapsed().as_secs_f64());
-    }
-    t.sort_by(f64::total_cmp);
-    Ok(t[t.len() / 2])
-}
 
 /// Runs every benchmark (or those whose name contains `filter`) and renders a
 /// Markdown report.
@@ -114,7 +39,7 @@ pub fn run(
             steps(pipeline_file, registry)?,
         ));
     }
-    for case in crate::steps::bench_cases() {
+    for case in crate::bench_cases() {
         if wanted(case.name) {
             sections.push((case.name.to_owned(), (case.run)(root)?));
         }
@@ -129,14 +54,14 @@ pub fn run(
                 format!(
                     "{} {} {}",
                     if m.at_least { "≥" } else { "≤" },
-                    crate::tables::format_significant(t, 3),
+                    mavpc_render::tables::format_significant(t, 3),
                     m.unit
                 )
             });
             out.push_str(&format!(
                 "| {} | {} {} | {target} | {} |\n",
                 m.what,
-                crate::tables::format_significant(m.value, 3),
+                mavpc_render::tables::format_significant(m.value, 3),
                 m.unit,
                 m.verdict()
             ));

@@ -1,10 +1,10 @@
 //! The `mavpc` command line.
 
-use crate::pipeline::{
+use mavpc_engine::{
     default_reporter, Accepts, ConfigError, Engine, Freshness, Outcome, Pipeline, Publish,
     Registry, RunOptions, Source,
 };
-use crate::steps;
+
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -125,7 +125,7 @@ itself never reads data/published/."
         #[arg(long, default_value = "data/tunnel")]
         out: PathBuf,
         /// Seed of the dynamic data sets' noise pattern (the fitted models do not depend on it).
-        #[arg(long, default_value_t = crate::reconstruct::DEFAULT_DYNAMIC_SEED)]
+        #[arg(long, default_value_t = mavpc_reconstruct::DEFAULT_DYNAMIC_SEED)]
         seed: u64,
         /// Do not write: fail if the files on disk differ from what would be written.
         #[arg(long)]
@@ -161,7 +161,7 @@ Prints a Markdown table with each measurement, its target and whether it meets i
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    let registry = steps::registry();
+    let registry = crate::registry();
     match dispatch(cli.command, &registry) {
         Ok(code) => code,
         Err(e) => {
@@ -277,7 +277,7 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
     }
 }
 
-fn print_status(pipeline: &Pipeline, status: &crate::pipeline::Status, stale_word: &str) {
+fn print_status(pipeline: &Pipeline, status: &mavpc_engine::Status, stale_word: &str) {
     let fresh = status
         .steps
         .iter()
@@ -306,7 +306,7 @@ fn dag_tree(pipeline: &Pipeline, artifacts: bool) -> String {
     struct Tree<'a> {
         pipeline: &'a Pipeline,
         deps: Vec<Vec<usize>>,
-        layout: crate::pipeline::Layout,
+        layout: mavpc_engine::Layout,
         artifacts: bool,
         printed: Vec<bool>,
         out: String,
@@ -493,7 +493,7 @@ fn describe_steps(registry: &Registry, kind: Option<&str>) -> anyhow::Result<Str
         ));
     }
     out.push_str("\nArtifacts (with default parameters):\n");
-    let layout = crate::pipeline::Layout {
+    let layout = mavpc_engine::Layout {
         results: "results".into(),
         figures: "paper_figures".into(),
     };
@@ -512,7 +512,7 @@ fn describe_steps(registry: &Registry, kind: Option<&str>) -> anyhow::Result<Str
 
 /// `mavpc reconstruct-data`.
 fn reconstruct_data(root: &Path, out: &Path, seed: u64, check: bool) -> anyhow::Result<ExitCode> {
-    let data = crate::reconstruct::reconstruct_chapter_4(
+    let data = mavpc_reconstruct::reconstruct_chapter_4(
         &root.join("data/published/roberts2012_ch4.yaml"),
         &root.join("data/reconstruction/ch4_reconciled_coefficients.json"),
         seed,
@@ -555,14 +555,14 @@ fn reconstruct_data(root: &Path, out: &Path, seed: u64, check: bool) -> anyhow::
 /// Deletes the files the manifest lists, the manifest, and (unless kept) the cache.
 fn clean(pipeline: &Pipeline, keep_cache: bool) -> anyhow::Result<()> {
     let mut removed = 0;
-    if let Some(manifest) = crate::pipeline::manifest::read(pipeline) {
+    if let Some(manifest) = mavpc_engine::manifest::read(pipeline) {
         for path in manifest.artifacts.keys() {
             if std::fs::remove_file(pipeline.root.join(path)).is_ok() {
                 removed += 1;
             }
         }
     }
-    let _ = std::fs::remove_file(crate::pipeline::manifest::path(pipeline));
+    let _ = std::fs::remove_file(mavpc_engine::manifest::path(pipeline));
     let _ = std::fs::remove_dir_all(pipeline.results_dir.join("artifacts"));
     let cache = pipeline.results_dir.join(".cache");
     if !keep_cache && cache.exists() {

@@ -1,30 +1,38 @@
 //! mavpc: reproducible-research pipeline for *Polynomial Chaos Analysis of Micro
 //! Air Vehicles in Turbulence* (Roberts 2012) and Case (1967).
 //!
-//! Layers, bottom up: numerical building blocks that know nothing of the
-//! pipeline (`linsys`, `figures`, `tables`, `yaml`, …); the engine
-//! (`pipeline`), which knows nothing of aerodynamics; the steps (`steps`), one
-//! module per pipeline stage; and the command line (`cli`).
+//! This crate is the application: it registers the step kinds of every
+//! chapter (the `mavpc-steps-*` crates), assembles the report step from the
+//! chapters' assessments, and provides the `mavpc` command line and `mavpc
+//! bench`. ARCHITECTURE.md maps the workspace.
 
 pub mod bench;
-pub mod case1967;
 pub mod cli;
-pub mod comparison;
-pub mod control;
-pub mod figures;
-pub mod ingest;
-pub mod linsys;
-pub mod longitudinal;
-pub mod missions;
-pub mod parametric_mc;
-pub mod pipeline;
-pub mod polychaos;
-pub mod probability;
-pub mod published;
-pub mod reconstruct;
-pub mod regression;
-pub mod steps;
-pub mod tables;
-pub mod tunnel;
-pub mod turbulence;
-pub mod yaml;
+mod report;
+
+pub use report::Report;
+
+use mavpc_engine::bench::BenchCase;
+use mavpc_engine::Registry;
+
+/// Every step kind mavpc provides.
+pub fn registry() -> Registry {
+    let mut r = Registry::new();
+    mavpc_steps_ch4::register(&mut r);
+    mavpc_steps_ch6::register(&mut r);
+    mavpc_steps_pc::register(&mut r);
+    mavpc_steps_case1967::register(&mut r);
+    mavpc_steps_ch78::register(&mut r);
+    r.register::<Report>();
+    r
+}
+
+/// Benchmarks of step computations beyond their run time (`mavpc bench`).
+pub fn bench_cases() -> Vec<BenchCase> {
+    vec![
+        mavpc_steps_ch6::BENCH,
+        mavpc_steps_pc::BENCH_PC_COMPUTE,
+        mavpc_steps_pc::BENCH_PC_VS_MONTE_CARLO,
+        mavpc_steps_case1967::bench_case(),
+    ]
+}

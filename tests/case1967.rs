@@ -8,16 +8,16 @@
 mod common;
 
 use common::repo;
-use mavpc::linsys::{Matrix, ParametricStateSpace, Signal};
-use mavpc::pipeline::{
+use mavpc_aero::models::ModelArtifact;
+use mavpc_engine::{
     Engine, InputSpec, Inputs, OutputSpec, Outputs, Pipeline, Registry, RunOptions, RunSummary,
     SilentReporter, Step, StepContext,
 };
-use mavpc::steps::models::ModelArtifact;
+use mavpc_numerics::linsys::{Matrix, ParametricStateSpace, Signal};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-mavpc::step_params! {
+mavpc_engine::step_params! {
     /// Parameters of the Eq 6-40 fixture.
     pub struct FixtureParams {}
 }
@@ -111,7 +111,7 @@ impl Step for Eq640Fixture {
 }
 
 fn registry() -> Registry {
-    let mut r = mavpc::steps::registry();
+    let mut r = mavpc::registry();
     r.register::<Eq640Fixture>();
     r
 }

@@ -10,13 +10,13 @@
 //! coefficients therefore differ from the printed Eq 6-38 by up to a few
 //! tenths of a percent, more than the printed rounding. The algorithm itself
 //! is tested against the notes' nine-figure values with the printed
-//! coefficients in the unit tests of `mavpc::longitudinal`.
+//! coefficients in the unit tests of `mavpc_aero::longitudinal`.
 
 mod common;
 
 use common::copy_dir;
-use mavpc::pipeline::{Engine, Pipeline, RunOptions, SilentReporter};
-use mavpc::yaml::JsonImage;
+use mavpc_engine::{Engine, Pipeline, RunOptions, SilentReporter};
+use mavpc_yaml::JsonImage;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
@@ -32,7 +32,7 @@ impl Project {
         let _ = std::fs::remove_dir_all(&dir);
         copy_dir(&root.join("data"), &dir.join("data"));
         std::fs::copy(root.join("pipeline.yaml"), dir.join("pipeline.yaml")).unwrap();
-        let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::steps::registry()).unwrap();
+        let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::registry()).unwrap();
         let summary = Engine::new(&p)
             .run(
                 &RunOptions {
@@ -74,7 +74,7 @@ impl Drop for Project {
 fn published(id: &str) -> Value {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(root.join("data/published/roberts2012_ch6.yaml")).unwrap();
-    let doc: JsonImage = mavpc::yaml::from_str(&text).unwrap();
+    let doc: JsonImage = mavpc_yaml::from_str(&text).unwrap();
     doc.0["entries"]
         .as_array()
         .unwrap()

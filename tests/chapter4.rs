@@ -6,14 +6,14 @@
 mod common;
 
 use common::repo;
-use mavpc::pipeline::{Engine, Outcome, Pipeline, RunOptions, RunSummary, SilentReporter};
-use mavpc::published::PublishedDocument;
-use mavpc::reconstruct::{
+use mavpc_aero::tunnel::DynamicFamily;
+use mavpc_engine::{Engine, Outcome, Pipeline, RunOptions, RunSummary, SilentReporter};
+use mavpc_numerics::regression::Units;
+use mavpc_published::PublishedDocument;
+use mavpc_reconstruct::{
     dynamic_runs_to_csv_string, generate_dynamic, CsvProvenance, DynamicDesign, DynamicNoise,
     DynamicTruth,
 };
-use mavpc::regression::Units;
-use mavpc::tunnel::DynamicFamily;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -61,7 +61,7 @@ impl Project {
     }
 
     fn run(&self) -> RunSummary {
-        let p = Pipeline::load(&self.0.join("pipeline.yaml"), &mavpc::steps::registry()).unwrap();
+        let p = Pipeline::load(&self.0.join("pipeline.yaml"), &mavpc::registry()).unwrap();
         Engine::new(&p)
             .run(&RunOptions::default(), &SilentReporter)
             .unwrap()
@@ -290,14 +290,14 @@ fn new_tunnel_data_rerun_only_their_downstream_and_the_outputs_follow_them() {
 
     // A different sweep family: every CL coefficient doubled.
     let design = DynamicDesign::from_published(&published()).unwrap();
-    let reconciled = mavpc::reconstruct::reconciled::ReconciledCoefficients::load(
+    let reconciled = mavpc_reconstruct::reconciled::ReconciledCoefficients::load(
         &repo().join("data/reconstruction/ch4_reconciled_coefficients.json"),
     )
     .unwrap();
     let mut truth = DynamicTruth::from_reconciled(&reconciled, Units::Natural);
     for r in &mut truth.responses {
         if r.family == DynamicFamily::Sweep
-            && r.coefficient == mavpc::tunnel::AerodynamicCoefficient::Lift
+            && r.coefficient == mavpc_aero::tunnel::AerodynamicCoefficient::Lift
         {
             for v in r.coefficients.values_mut() {
                 *v *= 2.0;
@@ -332,7 +332,7 @@ fn new_tunnel_data_rerun_only_their_downstream_and_the_outputs_follow_them() {
         .iter()
         .find(|r| {
             r.family == DynamicFamily::Sweep
-                && r.coefficient == mavpc::tunnel::AerodynamicCoefficient::Lift
+                && r.coefficient == mavpc_aero::tunnel::AerodynamicCoefficient::Lift
         })
         .unwrap()
         .coefficients;

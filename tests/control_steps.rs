@@ -10,15 +10,15 @@ mod gen_mav;
 
 mod common;
 
-use mavpc::pipeline::{
+use mavpc_aero::models::ModelArtifact;
+use mavpc_engine::{
     Engine, InputSpec, Inputs, Outcome, OutputSpec, Outputs, Pipeline, RunOptions, SilentReporter,
     Step, StepContext,
 };
-use mavpc::steps::models::ModelArtifact;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-mavpc::step_params! {
+mavpc_engine::step_params! {
     /// Parameters of the fixture.
     pub struct FixtureParams {}
 }
@@ -38,7 +38,8 @@ impl Step for ReferenceEq640 {
     }
     fn run(_: &FixtureParams, _: &Inputs, _: &StepContext) -> anyhow::Result<Outputs> {
         let mut model = gen_mav::eq_6_40();
-        model.parameter = mavpc::linsys::Signal::new("turbulence_intensity_deviation", "%");
+        model.parameter =
+            mavpc_numerics::linsys::Signal::new("turbulence_intensity_deviation", "%");
         let mut out = Outputs::new();
         out.value(
             "model",
@@ -104,7 +105,7 @@ impl Project {
     }
 
     fn run(&self) -> Vec<(String, Outcome)> {
-        let mut registry = mavpc::steps::registry();
+        let mut registry = mavpc::registry();
         registry.register::<ReferenceEq640>();
         let text = std::fs::read_to_string(self.dir.join("pipeline.yaml")).unwrap();
         let p = Pipeline::parse(&text, "pipeline.yaml", &self.dir, &registry).unwrap();

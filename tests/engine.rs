@@ -4,16 +4,16 @@
 
 mod common;
 
-use mavpc::figures::{Figure, Panel, Series};
-use mavpc::pipeline::{
+use mavpc_engine::{
     ConfigErrorKind, Engine, Freshness, InputSpec, Inputs, Outcome, OutputSpec, Outputs, Pipeline,
     Publish, Registry, RunOptions, RunSummary, SilentReporter, Step, StepContext,
 };
-use mavpc::tables::Table;
+use mavpc_render::figures::{Figure, Panel, Series};
+use mavpc_render::tables::Table;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-mavpc::step_params! {
+mavpc_engine::step_params! {
     /// Parameters of `scale`.
     pub struct ScaleParams {
         /// Multiplier.
@@ -59,7 +59,7 @@ impl Step for Scale {
     }
 }
 
-mavpc::step_params! {
+mavpc_engine::step_params! {
     /// Parameters of `sum`.
     pub struct SumParams {}
 }
@@ -89,7 +89,7 @@ impl Step for Sum {
     }
 }
 
-mavpc::step_params! {
+mavpc_engine::step_params! {
     /// Parameters of `slow`.
     pub struct SlowParams {
         /// How long to work.
@@ -143,7 +143,7 @@ impl Step for Slow {
     }
 }
 
-mavpc::step_params! {
+mavpc_engine::step_params! {
     /// Parameters of `fail`.
     pub struct FailParams {}
 }
@@ -567,7 +567,7 @@ fn a_run_killed_mid_step_recovers_bit_identically() {
 }
 
 /// Parses `yaml` in a project that has data/a.txt and returns the error.
-fn config_error(yaml: &str) -> mavpc::pipeline::ConfigError {
+fn config_error(yaml: &str) -> mavpc_engine::ConfigError {
     let project = Project::new("config", 0, "");
     std::fs::write(project.dir.join("bad.yaml"), yaml).unwrap();
     match Pipeline::load(&project.dir.join("bad.yaml"), &registry()) {

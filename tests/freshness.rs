@@ -9,7 +9,7 @@
 mod common;
 
 use common::{copy_dir, published_files, repo};
-use mavpc::pipeline::{Engine, Pipeline, RunOptions, SilentReporter};
+use mavpc_engine::{Engine, Pipeline, RunOptions, SilentReporter};
 
 /// The manifest with every `produced_by` removed.
 fn manifest_without_producers(bytes: &[u8]) -> serde_json::Value {
@@ -30,7 +30,7 @@ fn committed_results_are_what_the_pipeline_produces() {
     let _ = std::fs::remove_dir_all(&dir);
     copy_dir(&repo().join("data"), &dir.join("data"));
     std::fs::copy(repo().join("pipeline.yaml"), dir.join("pipeline.yaml")).unwrap();
-    let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::steps::registry()).unwrap();
+    let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::registry()).unwrap();
     let summary = Engine::new(&p)
         .run(&RunOptions::default(), &SilentReporter)
         .unwrap();

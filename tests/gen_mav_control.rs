@@ -5,8 +5,8 @@
 mod gen_mav;
 
 use gen_mav::*;
-use mavpc::control::*;
-use mavpc::linsys::{eigen, Matrix, Vector};
+use mavpc_numerics::control::*;
+use mavpc_numerics::linsys::{eigen, Matrix, Vector};
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
@@ -236,7 +236,7 @@ fn heading_step_is_tracked_without_steady_state_error() {
 /// the block of the non-position states.
 #[test]
 fn parametric_tracking_loop_is_the_closed_loop_at_every_intensity() {
-    use mavpc::polychaos::{expand, Basis, Family, Normalization, RandomParameter};
+    use mavpc_numerics::polychaos::{expand, Basis, Family, Normalization, RandomParameter};
     let gains = reproducing_gains();
     let plant =
         lateral_parametric_model(&eq_6_40(), &eq_8_1(), &LateralModelOptions::default()).unwrap();

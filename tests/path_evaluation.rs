@@ -3,8 +3,8 @@
 mod gen_mav;
 
 use gen_mav::*;
-use mavpc::missions::{load_mission, parse_mission, Mission, MissionError};
-use mavpc::probability::{EventRule, Reconstruction};
+use mavpc_aero::missions::{load_mission, parse_mission, Mission, MissionError};
+use mavpc_numerics::probability::{EventRule, Reconstruction};
 use std::path::Path;
 
 fn mission(name: &str) -> Mission {
@@ -59,7 +59,7 @@ fn tree_and_monte_carlo_are_deterministic() {
 fn pc_moments_of_the_closed_loop_match_collocation() {
     let m = mission("collision");
     let flight = closed_loop_flight(&m, false);
-    let root = mavpc::missions::MissionFlight::root(&flight);
+    let root = mavpc_aero::missions::MissionFlight::root(&flight);
     let (means, covs) = collocation_moments(&m, flight.initial_coefficients(), 24);
     let names = flight.state_names();
     let steps = (20.0 / m.time_grid().dt_s) as usize;
@@ -131,7 +131,7 @@ fn mission_errors_name_the_key() {
 #[test]
 fn initial_condition_draws_are_seeded() {
     let m = mission("collision");
-    let mavpc::missions::Vehicle::GenMavClosedLoop(vehicle) = &m.vehicle else {
+    let mavpc_aero::missions::Vehicle::GenMavClosedLoop(vehicle) = &m.vehicle else {
         panic!()
     };
     let initial_conditions = &vehicle.initial_conditions;
@@ -159,7 +159,7 @@ fn pc_surrogate_matches_monte_carlo_on_the_collision_mission() {
     let m = mission("collision");
     let flight = closed_loop_flight(&m, false);
     let run = evaluate(&flight, &m, Reconstruction::Gaussian);
-    let surrogate = mavpc::missions::surrogate_mission(&flight, &m, &run.tree.events, 20_000)
+    let surrogate = mavpc_aero::missions::surrogate_mission(&flight, &m, &run.tree.events, 20_000)
         .unwrap()
         .unwrap();
     let mc = monte_carlo(&flight, &m, &run, EventRule::AtPositionOfInterest, 4_000);
@@ -180,7 +180,7 @@ fn pc_surrogate_matches_monte_carlo_on_the_collision_mission() {
     let pm = point_mass_flight(&demo);
     let pm_run = evaluate(&pm, &demo, Reconstruction::Gaussian);
     assert!(
-        mavpc::missions::surrogate_mission(&pm, &demo, &pm_run.tree.events, 10)
+        mavpc_aero::missions::surrogate_mission(&pm, &demo, &pm_run.tree.events, 10)
             .unwrap()
             .is_none()
     );

@@ -5,17 +5,17 @@
 //! intervals, the published tables (for the as-published variant, with the
 //! notes' tolerances) and byte-identical reruns.
 
-use mavpc::linsys::{eigen, Complex};
-use mavpc::pipeline::{
+use mavpc_aero::models::ModelArtifact;
+use mavpc_engine::{
     Engine, InputSpec, Inputs, OutputSpec, Outputs, Pipeline, RunOptions, SilentReporter, Step,
     StepContext,
 };
-use mavpc::steps::models::ModelArtifact;
+use mavpc_numerics::linsys::{eigen, Complex};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-mavpc::step_params! {
+mavpc_engine::step_params! {
     /// Parameters of `test_fixture_model`.
     pub struct FixtureParams {}
 }
@@ -83,7 +83,7 @@ fn run_project(tag: &str) -> PathBuf {
     std::fs::create_dir_all(dir.join("data")).unwrap();
     std::fs::copy(fixture_path(), dir.join("data/eq_6_40_model.json")).unwrap();
     std::fs::write(dir.join("pipeline.yaml"), PIPELINE).unwrap();
-    let mut registry = mavpc::steps::registry();
+    let mut registry = mavpc::registry();
     registry.register::<FixtureModel>();
     let pipeline = Pipeline::load(&dir.join("pipeline.yaml"), &registry).unwrap();
     let summary = Engine::new(&pipeline)
@@ -168,7 +168,7 @@ fn he6_roots() -> Vec<f64> {
 }
 
 /// The frozen model's (short period, phugoid) eigenpairs at Ĩ, Im λ > 0.
-fn frozen_modes(intensity_deviation: f64) -> Vec<mavpc::linsys::Mode> {
+fn frozen_modes(intensity_deviation: f64) -> Vec<mavpc_numerics::linsys::Mode> {
     let mut modes: Vec<_> = eigen(&model().model.a_at(intensity_deviation))
         .unwrap()
         .into_iter()
@@ -313,7 +313,7 @@ fn published_modes(cluster: usize) -> Vec<PublishedMode> {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("data/published/roberts2012_ch6.yaml"),
     )
     .unwrap();
-    let doc: serde_json::Value = mavpc::yaml::from_str(&text).unwrap();
+    let doc: serde_json::Value = mavpc_yaml::from_str(&text).unwrap();
     let table = |id: &str| -> Vec<Vec<f64>> {
         let entry = doc["entries"]
             .as_array()

@@ -4,8 +4,8 @@
 mod common;
 
 use common::{copy_dir, repo};
-use mavpc::pipeline::{Engine, Pipeline, Publish, RunOptions, SilentReporter};
-use mavpc::published::PublishedDocument;
+use mavpc_engine::{Engine, Pipeline, Publish, RunOptions, SilentReporter};
+use mavpc_published::PublishedDocument;
 use std::collections::BTreeSet;
 use std::sync::OnceLock;
 
@@ -24,7 +24,7 @@ fn shipped_reports() -> &'static ShippedReports {
         let _ = std::fs::remove_dir_all(&dir);
         copy_dir(&repo().join("data"), &dir.join("data"));
         std::fs::copy(repo().join("pipeline.yaml"), dir.join("pipeline.yaml")).unwrap();
-        let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::steps::registry()).unwrap();
+        let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::registry()).unwrap();
         let run = |force: Vec<String>| {
             let options = RunOptions {
                 only: vec!["report".into()],
@@ -102,7 +102,7 @@ fn every_numbered_artifact_of_the_pipeline_has_a_published_counterpart() {
                 .map(|x| x.id)
         })
         .collect();
-    let p = Pipeline::load(&repo().join("pipeline.yaml"), &mavpc::steps::registry()).unwrap();
+    let p = Pipeline::load(&repo().join("pipeline.yaml"), &mavpc::registry()).unwrap();
     for step in &p.steps {
         for out in &step.outputs {
             let id = match &out.publish {

@@ -4,8 +4,8 @@
 //! collocation reference for the PC moments.
 #![allow(dead_code)]
 
-use mavpc::control::*;
-use mavpc::linsys::{Matrix, ParametricStateSpace, Signal, StateSpace};
+use mavpc_numerics::control::*;
+use mavpc_numerics::linsys::{Matrix, ParametricStateSpace, Signal, StateSpace};
 
 pub fn signals(names: &[(&str, &str)]) -> Vec<Signal> {
     names.iter().map(|(n, u)| Signal::new(n, u)).collect()
@@ -98,12 +98,12 @@ pub fn reproducing_gains() -> TrackerGains {
     design_tracker(&model.at(0.0), "psi", &q, &r).unwrap()
 }
 
-use mavpc::linsys::Vector;
-use mavpc::missions::{
+use mavpc_aero::missions::{
     evaluate_mission, monte_carlo_mission, Mission, MissionEvaluation, PcClosedLoopFlight,
     PointMassFlight, Vehicle,
 };
-use mavpc::probability::{
+use mavpc_numerics::linsys::Vector;
+use mavpc_numerics::probability::{
     gauss_hermite, hermite_values, EventRule, MonteCarloCounts, Reconstruction,
 };
 
@@ -156,7 +156,7 @@ pub fn point_mass_flight(mission: &Mission) -> PointMassFlight {
 }
 
 pub fn evaluate(
-    flight: &dyn mavpc::missions::MissionFlight,
+    flight: &dyn mavpc_aero::missions::MissionFlight,
     mission: &Mission,
     reconstruction: Reconstruction,
 ) -> MissionEvaluation {
@@ -165,7 +165,7 @@ pub fn evaluate(
 
 /// Monte Carlo counts of the evaluation's events under `rule`.
 pub fn monte_carlo(
-    flight: &dyn mavpc::missions::MissionFlight,
+    flight: &dyn mavpc_aero::missions::MissionFlight,
     mission: &Mission,
     evaluation: &MissionEvaluation,
     rule: EventRule,

@@ -1,0 +1,615 @@
+//! pipeline.yaml: its format, and validation into a runnable [`Pipeline`].
+//!
+//! ```yaml
+//! steps:
+//!   static_tunnel:                       # the step's name (unique)
+//!     kind: static_tunnel                # a registered step kind (`mavpc steps`)
+//!     inputs:
+//!       data: data/tunnel/static_rmit.csv  # a file or glob, relative to this file
+//!     params: {}                         # typed; every key has a default
+//!   avl_scaling:
+//!     kind: avl_scaling
+//!     inputs:
+//!       regression: dynamic_sweep.model  # an artifact of another step
+//!       avl: data/avl/genmav.yaml
+//! ```
+//!
+//! Optional top-level keys: `results_dir` (default `results`) and
+//! `figures_dir` (default `paper_figures`). The DAG follows from the artifact
+//! references; nothing else wires it.
+
+use super::dag;
+use super::publish::Layout;
+use super::step::{Accepts, BoundRun, OutputSpec, Registry};
+use mavpc_yaml::{JsonImage, OrderedMap};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// What went wrong in a pipeline file, and where.
+#[derive(Debug)]
+pub struct ConfigError {
+    /// The pipeline file as the user named it.
+    pub file: String,
+    pub line: Option<usize>,
+    pub column: Option<usize>,
+    /// YAML key path, e.g. `steps.avl_scaling.inputs.regression`.
+    pub key: String,
+    pub kind: ConfigErrorKind,
+    pub message: String,
+}
+
+/// The classes of pipeline errors (tests and callers match on these).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ConfigErrorKind {
+    Unreadable,
+    Syntax,
+    UnknownKind,
+    DuplicateStep,
+    UnknownInput,
+    MissingInput,
+    MissingFile,
+    BadReference,
+    WrongInputType,
+    Params,
+    Cycle,
+    DuplicateOutput,
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.file)?;
+        if let Some(l) = self.line {
+            write!(f, ":{l}")?;
+            if let Some(c) = self.column {
+                write!(f, ":{c}")?;
+            }
+        }
+        if !self.key.is_empty() {
+            write!(f, ": {}", self.key)?;
+        }
+        write!(f, ": {}", self.message)
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPipeline {
+    #[serde(default)]
+    results_dir: Option<String>,
+    #[serde(default)]
+    figures_dir: Option<String>,
+    steps: OrderedMap<RawStep>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawStep {
+    kind: String,
+    #[serde(default)]
+    description: Option<String>,
+    #[serde(default)]
+    inputs: OrderedMap<OneOrMany>,
+    #[serde(default)]
+    params: JsonImage,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum OneOrMany {
+    One(String),
+    Many(Vec<String>),
+}
+
+/// Where an input comes from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Source {
+    /// A file, relative to the project root with `/` separators.
+    File(String),
+    /// Artifact `name` of step number `step`.
+    Artifact { step: usize, name: String },
+}
+
+/// The sources bound to one input slot.
+#[derive(Debug, Clone)]
+pub struct SlotBinding {
+    pub slot: String,
+    /// The sources as written in the pipeline file (globs unexpanded).
+    pub written: Vec<String>,
+    pub sources: Vec<Source>,
+}
+
+/// One configured step.
+pub struct StepInstance {
+    pub name: String,
+    pub kind: &'static str,
+    pub version: u32,
+    pub description: Option<String>,
+    /// Canonical parameters (typed, defaults filled in).
+    pub params: serde_json::Value,
+    pub outputs: Vec<OutputSpec>,
+    pub inputs: Vec<SlotBinding>,
+    pub run: BoundRun,
+    /// Line of the step's name in the pipeline file.
+    pub line: Option<usize>,
+}
+
+impl StepInstance {
+    /// Indices of the steps this one consumes artifacts from (sorted, unique).
+    pub fn upstream(&self) -> Vec<usize> {
+        let mut v: Vec<usize> = self
+            .inputs
+            .iter()
+            .flat_map(|b| &b.sources)
+            .filter_map(|s| match s {
+                Source::Artifact { step, .. } => Some(*step),
+                Source::File(_) => None,
+            })
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+
+    /// Every input file (project-relative).
+    pub fn input_files(&self) -> Vec<&str> {
+        self.inputs
+            .iter()
+            .flat_map(|b| &b.sources)
+            .filter_map(|s| match s {
+                Source::File(f) => Some(f.as_str()),
+                Source::Artifact { .. } => None,
+            })
+            .collect()
+    }
+}
+
+/// A validated pipeline: steps in declaration order plus a topological order.
+pub struct Pipeline {
+    /// Directory of the pipeline file; input paths are relative to it.
+    pub root: PathBuf,
+    /// The pipeline file as the user named it (for messages).
+    pub file: String,
+    pub results_dir: PathBuf,
+    pub figures_dir: PathBuf,
+    pub steps: Vec<StepInstance>,
+    /// Step indices in execution order.
+    pub order: Vec<usize>,
+}
+
+impl Pipeline {
+    /// Reads and validates a pipeline file against the registered step kinds.
+    pub fn load(path: &Path, registry: &Registry) -> Result<Self, ConfigError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
+            file: file.clone(),
+            line: None,
+            column: None,
+            key: String::new(),
+            kind: ConfigErrorKind::Unreadable,
+            message: format!("cannot read the pipeline file: {e}"),
+        })?;
+        let root = path
+            .parent()
+            .map(|p| {
+                if p.as_os_str().is_empty() {
+                    Path::new(".")
+                } else {
+                    p
+                }
+            })
+            .unwrap_or(Path::new("."))
+            .to_path_buf();
+        Self::parse(&text, &file, &root, registry)
+    }
+
+    /// Validates pipeline text; `root` resolves input paths.
+    pub fn parse(
+        text: &str,
+        file: &str,
+        root: &Path,
+        registry: &Registry,
+    ) -> Result<Self, ConfigError> {
+        let err = |kind, key: &[&str], message: String| ConfigError {
+            file: file.to_owned(),
+            line: mavpc_yaml::locate(text, key),
+            column: None,
+            key: key.join("."),
+            kind,
+            message,
+        };
+        let raw: RawPipeline = mavpc_yaml::from_str(text).map_err(|e| {
+            duplicate_step(text, file, &e.message).unwrap_or(ConfigError {
+                file: file.to_owned(),
+                line: e.line,
+                column: e.column,
+                key: String::new(),
+                kind: ConfigErrorKind::Syntax,
+                message: explain_syntax(&e.message),
+            })
+        })?;
+        if raw.steps.0.is_empty() {
+            return Err(err(
+                ConfigErrorKind::Syntax,
+                &["steps"],
+                "no steps are defined".into(),
+            ));
+        }
+        let names: Vec<&str> = raw.steps.0.iter().map(|(n, _)| n.as_str()).collect();
+
+        // First pass: kinds and parameters (outputs depend on parameters).
+        let mut prepared = Vec::with_capacity(names.len());
+        for (name, step) in &raw.steps.0 {
+            if name.contains(['.', '/', '*']) || name.is_empty() {
+                return Err(err(
+                    ConfigErrorKind::Syntax,
+                    &["steps", name],
+                    "step names may not be empty or contain `.`, `/` or `*`".into(),
+                ));
+            }
+            let kind = registry.get(&step.kind).ok_or_else(|| {
+                let known: Vec<&str> = registry.kinds().iter().map(|k| k.kind()).collect();
+                err(
+                    ConfigErrorKind::UnknownKind,
+                    &["steps", name, "kind"],
+                    format!(
+                        "unknown step kind `{}`{}; registered kinds: {} (see `mavpc steps`)",
+                        step.kind,
+                        did_you_mean(&step.kind, &known),
+                        known.join(", ")
+                    ),
+                )
+            })?;
+            let params = match &step.params.0 {
+                serde_json::Value::Null => serde_json::Value::Object(Default::default()),
+                v => v.clone(),
+            };
+            let p = kind.prepare(params).map_err(|e| {
+                let mut key = vec!["steps", name.as_str(), "params"];
+                key.extend(e.path.iter().map(String::as_str));
+                err(
+                    ConfigErrorKind::Params,
+                    &key,
+                    format!(
+                        "{} (see `mavpc steps {}` for the parameters)",
+                        e.message,
+                        kind.kind()
+                    ),
+                )
+            })?;
+            prepared.push((kind, p));
+        }
+
+        // Second pass: inputs, now that every step's outputs are known.
+        let outputs: Vec<Vec<String>> = prepared
+            .iter()
+            .map(|(_, p)| p.outputs.iter().map(|o| o.name.clone()).collect())
+            .collect();
+        let mut steps = Vec::with_capacity(names.len());
+        for (index, ((name, step), (kind, p))) in raw.steps.0.iter().zip(prepared).enumerate() {
+            let specs = kind.inputs();
+            let mut bindings = Vec::new();
+            for (slot, value) in &step.inputs.0 {
+                let key = ["steps", name.as_str(), "inputs", slot.as_str()];
+                let spec = specs.iter().find(|s| s.name == slot).ok_or_else(|| {
+                    let slots: Vec<&str> = specs.iter().map(|s| s.name).collect();
+                    err(
+                        ConfigErrorKind::UnknownInput,
+                        &key,
+                        format!(
+                            "step kind `{}` has no input `{slot}`{}; its inputs are: {}",
+                            kind.kind(),
+                            did_you_mean(slot, &slots),
+                            if slots.is_empty() {
+                                "(none)".into()
+                            } else {
+                                slots.join(", ")
+                            }
+                        ),
+                    )
+                })?;
+                let written: Vec<&str> = match value {
+                    OneOrMany::One(s) => vec![s.as_str()],
+                    OneOrMany::Many(v) => v.iter().map(String::as_str).collect(),
+                };
+                let mut sources = Vec::new();
+                for w in &written {
+                    sources.extend(
+                        resolve_source(w, spec.accepts, &names, &outputs, root)
+                            .map_err(|(kind, message)| err(kind, &key, message))?,
+                    );
+                }
+                if sources.is_empty() {
+                    return Err(err(
+                        ConfigErrorKind::MissingInput,
+                        &key,
+                        "the input lists nothing".into(),
+                    ));
+                }
+                if !spec.many && sources.len() > 1 {
+                    return Err(err(
+                        ConfigErrorKind::WrongInputType,
+                        &key,
+                        format!(
+                            "input `{slot}` takes exactly one source, got {}",
+                            sources.len()
+                        ),
+                    ));
+                }
+                if sources
+                    .iter()
+                    .any(|s| matches!(s, Source::Artifact { step, .. } if *step == index))
+                {
+                    return Err(err(
+                        ConfigErrorKind::Cycle,
+                        &key,
+                        format!("step `{name}` consumes its own artifact"),
+                    ));
+                }
+                bindings.push(SlotBinding {
+                    slot: slot.clone(),
+                    written: written.iter().map(|w| (*w).to_owned()).collect(),
+                    sources,
+                });
+            }
+            if let Some(missing) = specs
+                .iter()
+                .find(|s| !s.optional && !bindings.iter().any(|b| b.slot == s.name))
+            {
+                return Err(err(
+                    ConfigErrorKind::MissingInput,
+                    &["steps", name, "inputs"],
+                    format!(
+                        "required input `{}` is not given ({})",
+                        missing.name, missing.doc
+                    ),
+                ));
+            }
+            steps.push(StepInstance {
+                name: name.clone(),
+                kind: kind.kind(),
+                version: kind.version(),
+                description: step.description.clone(),
+                params: p.params,
+                outputs: p.outputs,
+                inputs: bindings,
+                run: p.run,
+                line: mavpc_yaml::locate(text, &["steps", name]),
+            });
+        }
+
+        let deps: Vec<Vec<usize>> = steps.iter().map(StepInstance::upstream).collect();
+        let order = dag::topological_order(&deps).map_err(|cycle| {
+            let path: Vec<&str> = cycle.iter().map(|&i| steps[i].name.as_str()).collect();
+            err(
+                ConfigErrorKind::Cycle,
+                &["steps", path[0], "inputs"],
+                format!("the steps form a cycle: {}", path.join(" → ")),
+            )
+        })?;
+        let dir = |d: &Option<String>, default: &str| root.join(d.as_deref().unwrap_or(default));
+        let pipeline = Self {
+            root: root.to_path_buf(),
+            file: file.to_owned(),
+            results_dir: dir(&raw.results_dir, "results"),
+            figures_dir: dir(&raw.figures_dir, "paper_figures"),
+            steps,
+            order,
+        };
+        let layout = pipeline.layout();
+        let mut owners: BTreeMap<String, &str> = BTreeMap::new();
+        for step in &pipeline.steps {
+            for out in &step.outputs {
+                for path in layout.paths(&out.publish, &step.name, &out.name) {
+                    if let Some(other) = owners.insert(path.clone(), &step.name) {
+                        return Err(err(
+                            ConfigErrorKind::DuplicateOutput,
+                            &["steps", &step.name],
+                            format!("publishes `{path}`, which step `{other}` publishes too"),
+                        ));
+                    }
+                }
+            }
+        }
+        Ok(pipeline)
+    }
+
+    /// The publication directories relative to the root.
+    pub fn layout(&self) -> Layout {
+        let rel = |p: &Path| {
+            p.strip_prefix(&self.root)
+                .unwrap_or(p)
+                .to_string_lossy()
+                .replace('\\', "/")
+                .trim_start_matches("./")
+                .to_owned()
+        };
+        Layout {
+            results: rel(&self.results_dir),
+            figures: rel(&self.figures_dir),
+        }
+    }
+
+    /// Index of the step called `name`.
+    pub fn index_of(&self, name: &str) -> Option<usize> {
+        self.steps.iter().position(|s| s.name == name)
+    }
+}
+
+/// Interprets one written input: `step.artifact`, `step.*`, or a path/glob.
+fn resolve_source(
+    written: &str,
+    accepts: Accepts,
+    names: &[&str],
+    outputs: &[Vec<String>],
+    root: &Path,
+) -> Result<Vec<Source>, (ConfigErrorKind, String)> {
+    let as_reference = written
+        .split_once('.')
+        .filter(|(step, _)| !written.contains('/') && names.contains(step));
+    match (accepts, as_reference) {
+        (Accepts::Artifact, Some((step, artifact))) => {
+            let index = names.iter().position(|n| *n == step).expect("name checked above");
+            let available = &outputs[index];
+            if artifact == "*" {
+                return Ok(available
+                    .iter()
+                    .map(|name| Source::Artifact {
+                        step: index,
+                        name: name.clone(),
+                    })
+                    .collect());
+            }
+            if !available.iter().any(|a| a == artifact) {
+                let list: Vec<&str> = available.iter().map(String::as_str).collect();
+                return Err((
+                    ConfigErrorKind::BadReference,
+                    format!(
+                        "step `{step}` has no artifact `{artifact}`{}; it produces: {}",
+                        did_you_mean(artifact, &list),
+                        list.join(", ")
+                    ),
+                ));
+            }
+            Ok(vec![Source::Artifact {
+                step: index,
+                name: artifact.to_owned(),
+            }])
+        }
+        (Accepts::Artifact, None) => Err((
+            ConfigErrorKind::BadReference,
+            format!(
+                "`{written}` is not an artifact reference: expected `<step>.<artifact>` or `<step>.*` naming a step of this pipeline ({})",
+                names.join(", ")
+            ),
+        )),
+        (Accepts::File { .. }, Some((step, _))) => Err((
+            ConfigErrorKind::WrongInputType,
+            format!("`{written}` names an artifact of step `{step}`, but this input takes files"),
+        )),
+        (Accepts::File { extensions }, None) => {
+            let files = expand_files(written, root)?;
+            if let Some(bad) = files.iter().find(|f| !extensions.iter().any(|e| f.ends_with(&format!(".{e}")))) {
+                return Err((
+                    ConfigErrorKind::WrongInputType,
+                    format!("`{bad}`: expected a file ending in {}", extensions.iter().map(|e| format!(".{e}")).collect::<Vec<_>>().join(" or ")),
+                ));
+            }
+            Ok(files.into_iter().map(Source::File).collect())
+        }
+    }
+}
+
+/// A path or a glob → existing files, project-relative, sorted.
+fn expand_files(written: &str, root: &Path) -> Result<Vec<String>, (ConfigErrorKind, String)> {
+    if !written.contains(['*', '?', '[']) {
+        return if root.join(written).is_file() {
+            Ok(vec![normalize(written)])
+        } else {
+            Err((
+                ConfigErrorKind::MissingFile,
+                format!(
+                    "file `{written}` does not exist (paths are relative to the pipeline file)"
+                ),
+            ))
+        };
+    }
+    let pattern = root.join(written);
+    let entries = glob::glob(&pattern.to_string_lossy()).map_err(|e| {
+        (
+            ConfigErrorKind::Syntax,
+            format!("`{written}` is not a valid glob: {e}"),
+        )
+    })?;
+    let mut files: Vec<String> = entries
+        .filter_map(Result::ok)
+        .filter(|p| p.is_file())
+        .filter_map(|p| {
+            // glob drops a leading `./`, so a root of `.` may not prefix the matches.
+            let relative = p.strip_prefix(root).ok().or(if root == Path::new(".") {
+                Some(p.as_path())
+            } else {
+                None
+            })?;
+            Some(normalize(&relative.to_string_lossy()))
+        })
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err((
+            ConfigErrorKind::MissingFile,
+            format!("no file matches `{written}`"),
+        ));
+    }
+    Ok(files)
+}
+
+fn normalize(p: &str) -> String {
+    p.replace('\\', "/").trim_start_matches("./").to_owned()
+}
+
+/// A duplicate step name, located at its second definition.
+fn duplicate_step(text: &str, file: &str, message: &str) -> Option<ConfigError> {
+    let rest = message.strip_prefix("steps: duplicate key `")?;
+    let name = &rest[..rest.find('`')?];
+    let lines = mavpc_yaml::locate_all(text, &["steps", name]);
+    Some(ConfigError {
+        file: file.to_owned(),
+        line: lines.get(1).copied(),
+        column: None,
+        key: format!("steps.{name}"),
+        kind: ConfigErrorKind::DuplicateStep,
+        message: format!(
+            "duplicate step name `{name}`{}; every step needs its own name",
+            lines
+                .first()
+                .map(|l| format!(" (first defined on line {l})"))
+                .unwrap_or_default()
+        ),
+    })
+}
+
+/// Rewords the YAML library's messages where they are cryptic.
+fn explain_syntax(message: &str) -> String {
+    if message.contains("unknown field") {
+        format!("{message} (allowed top-level keys: steps, results_dir, figures_dir; step keys: kind, description, inputs, params)")
+    } else if message.contains("did not match any variant of untagged enum OneOrMany") {
+        "an input must be a path, a glob, an artifact reference or a list of them".into()
+    } else {
+        message.to_owned()
+    }
+}
+
+/// ` (did you mean `x`?)` when a candidate is within edit distance 2.
+pub(crate) fn did_you_mean(word: &str, candidates: &[&str]) -> String {
+    candidates
+        .iter()
+        .map(|c| (edit_distance(word, c), *c))
+        .filter(|(d, _)| *d <= 2)
+        .min()
+        .map(|(_, c)| format!(" (did you mean `{c}`?)"))
+        .unwrap_or_default()
+}
+
+/// Levenshtein distance (a dozen lines; not worth a dependency).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = if ca == *cb {
+                prev
+            } else {
+                1 + prev.min(row[j]).min(cur)
+            };
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}

@@ -1,0 +1,290 @@
+//! From comparisons to a verdict for every published table, figure, equation
+//! and quoted value.
+
+use crate::comparison::{Printed, Tolerance};
+use crate::context::{Comparison, Context};
+use mavpc_published::PublishedEntry;
+use mavpc_render::figures::{Figure, SeriesKind};
+
+/// The outcome for one published item.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Verdict {
+    /// Every compared value within its tolerance.
+    Reproduced,
+    /// Within tolerance once documented errata of the publication are applied.
+    ReproducedAfterErratum,
+    /// Differs beyond tolerance for a documented reason (reconstruction limits,
+    /// a convention the publication does not state, …).
+    Deviates(String),
+    /// The publication's values cannot be obtained by any reading we found;
+    /// ours are the standard result.
+    NotReproducible(String),
+    /// Regenerated figure (no numeric comparison possible without the image).
+    Regenerated,
+    /// A photograph or conceptual diagram: listed, not regenerated.
+    NotRegenerated(String),
+    /// Implemented but outside tolerance with no documented reason: a defect.
+    Mismatch,
+    /// No artifact yet.
+    NotImplemented,
+}
+
+impl Verdict {
+    pub fn label(&self) -> &'static str {
+        match self {
+            Verdict::Reproduced => "reproduced",
+            Verdict::ReproducedAfterErratum => "reproduced after erratum",
+            Verdict::Deviates(_) => "deviates (explained)",
+            Verdict::NotReproducible(_) => "not reproducible as printed",
+            Verdict::Regenerated => "regenerated",
+            Verdict::NotRegenerated(_) => "not regenerated (photograph/diagram)",
+            Verdict::Mismatch => "MISMATCH (unexplained)",
+            Verdict::NotImplemented => "not yet implemented",
+        }
+    }
+
+    /// Dashboard order.
+    pub const ORDER: [&'static str; 8] = [
+        "reproduced",
+        "reproduced after erratum",
+        "deviates (explained)",
+        "not reproducible as printed",
+        "regenerated",
+        "not regenerated (photograph/diagram)",
+        "MISMATCH (unexplained)",
+        "not yet implemented",
+    ];
+}
+
+/// What an assessor found for one item.
+#[derive(Debug, Clone, Default)]
+pub struct Assessment {
+    pub comparisons: Vec<Comparison>,
+    /// Our artifacts shown for this item (names, e.g. `table_4_1`).
+    pub ours: Vec<String>,
+    pub notes: Vec<String>,
+    /// A documented reason why values may lie outside tolerance.
+    pub deviation: Option<String>,
+    /// The publication's item is not reproducible by any reading (reason).
+    pub not_reproducible: Option<String>,
+}
+
+impl Assessment {
+    pub fn new(ours: &[&str]) -> Self {
+        Self {
+            ours: ours.iter().map(|s| (*s).to_owned()).collect(),
+            ..Default::default()
+        }
+    }
+
+    pub fn with(mut self, comparisons: Vec<Comparison>) -> Self {
+        self.comparisons.extend(comparisons);
+        self
+    }
+
+    pub fn note(mut self, note: impl Into<String>) -> Self {
+        self.notes.push(note.into());
+        self
+    }
+
+    /// A documented reason why values may lie outside tolerance.
+    pub fn deviation(mut self, reason: impl Into<String>) -> Self {
+        self.deviation = Some(reason.into());
+        self
+    }
+
+    /// The publication's item is not reproducible by any reading (reason).
+    pub fn not_reproducible(mut self, reason: impl Into<String>) -> Self {
+        self.not_reproducible = Some(reason.into());
+        self
+    }
+}
+
+/// The verdict of an assessment, given which of its artifacts exist.
+pub fn verdict(ctx: &Context, entry: &PublishedEntry, a: &Assessment) -> Verdict {
+    if entry.kind == "figure" && matches!(entry.content.as_deref(), Some("photograph" | "diagram"))
+    {
+        return Verdict::NotRegenerated(entry.content.clone().unwrap_or_default());
+    }
+    if a.ours.is_empty() || a.ours.iter().any(|o| ctx.artifact(o).is_none()) {
+        return Verdict::NotImplemented;
+    }
+    if let Some(reason) = &a.not_reproducible {
+        return Verdict::NotReproducible(reason.clone());
+    }
+    if a.comparisons.is_empty() {
+        return Verdict::Regenerated;
+    }
+    if a.comparisons.iter().all(|c| c.within) {
+        return if a.comparisons.iter().any(|c| c.erratum.is_some()) {
+            Verdict::ReproducedAfterErratum
+        } else {
+            Verdict::Reproduced
+        };
+    }
+    match &a.deviation {
+        Some(reason) => Verdict::Deviates(reason.clone()),
+        None => Verdict::Mismatch,
+    }
+}
+
+/// Checks that our figure's data lie inside the published axes, panel by
+/// panel (published panels in order, or the single `axes`), as notes.
+pub fn axis_notes(ctx: &Context, entry: &PublishedEntry, figure: &str) -> Vec<String> {
+    let Some(fig) = ctx.artifact(figure).and_then(|a| a.decode::<Figure>().ok()) else {
+        return Vec::new();
+    };
+    let published: Vec<(String, [f64; 2])> = if entry.panels.is_empty() {
+        entry
+            .axes
+            .get("y")
+            .and_then(|a| range(&a.range))
+            .map(|r| vec![(String::new(), r)])
+            .unwrap_or_default()
+    } else {
+        entry
+            .panels
+            .iter()
+            .filter_map(|p| {
+                p.axes
+                    .get("y")
+                    .and_then(|a| range(&a.range))
+                    .map(|r| (p.quantity.clone(), r))
+            })
+            .collect()
+    };
+    let mut notes = Vec::new();
+    if published.len() != fig.panels.len() {
+        return notes;
+    }
+    for ((quantity, [lo, hi]), panel) in published.iter().zip(&fig.panels) {
+        let ys: Vec<f64> = panel
+            .series
+            .iter()
+            .flat_map(|s| match &s.kind {
+                SeriesKind::Line { points } | SeriesKind::Markers { points, .. } => {
+                    points.iter().map(|p| p[1]).collect()
+                }
+                SeriesKind::Band { lower, upper, .. } => {
+                    lower.iter().chain(upper).copied().collect()
+                }
+                _ => Vec::new(),
+            })
+            .filter(|v| v.is_finite())
+            .collect();
+        if ys.is_empty() {
+            continue;
+        }
+        let (min, max) = ys
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        let span = (hi - lo).abs().max(f64::MIN_POSITIVE);
+        let outside = min < lo - 0.01 * span || max > hi + 0.01 * span;
+        let name = if quantity.is_empty() {
+            panel.title.clone()
+        } else {
+            quantity.clone()
+        };
+        notes.push(format!(
+            "{name}: our data span {} … {}; the published axis is {lo} … {hi}{}",
+            short(min),
+            short(max),
+            if outside {
+                " — **outside the published axis**"
+            } else {
+                " (inside)"
+            }
+        ));
+    }
+    notes
+}
+
+fn range(r: &[String]) -> Option<[f64; 2]> {
+    let parse = |s: &String| s.trim().trim_end_matches(['%', '°']).parse::<f64>().ok();
+    match r {
+        [a, b] => Some([parse(a)?, parse(b)?]),
+        _ => None,
+    }
+}
+
+/// A number at four significant figures, for prose.
+pub fn short(x: f64) -> String {
+    mavpc_render::tables::format_significant(x, 4)
+}
+
+/// A regenerated figure with its axis check.
+pub fn figure(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    let mut a = Assessment::new(&[entry.id.as_str()]);
+    a.notes.extend(axis_notes(ctx, entry, &entry.id));
+    a
+}
+
+/// Our value moved by whole turns to the branch nearest the printed angle, so
+/// that 359.9° and −0.1° compare as 0.2° apart.
+pub fn nearest_branch_deg(ours: Option<f64>, printed: &str) -> Option<f64> {
+    let p = Printed::parse(printed)?.value;
+    ours.map(|o| o + 360.0 * ((p - o) / 360.0).round())
+}
+
+/// A printed structural zero is exact; anything else is compared to half a
+/// unit of its last digit.
+pub fn printed_tolerance(printed: &str) -> Tolerance {
+    match Printed::parse(printed) {
+        Some(p) if p.value == 0.0 => Tolerance::Absolute(0.0),
+        _ => Tolerance::default(),
+    }
+}
+
+/// The printed cell of published table `entry` in the row whose first cell is
+/// `key`.
+pub fn printed_cell<'e>(entry: &'e PublishedEntry, key: &str, column: &str) -> Option<&'e str> {
+    let j = entry.columns.iter().position(|c| c == column)?;
+    entry
+        .rows
+        .iter()
+        .find(|r| r.first().and_then(|c| c.as_deref()) == Some(key))?
+        .get(j)?
+        .as_deref()
+}
+
+/// The largest relative difference among the comparisons outside tolerance.
+pub fn worst_relative(comparisons: &[Comparison]) -> f64 {
+    comparisons
+        .iter()
+        .filter(|c| !c.within && c.relative_difference.is_finite())
+        .map(|c| c.relative_difference)
+        .fold(0.0, f64::max)
+}
+
+pub fn worst_absolute(comparisons: &[&Comparison]) -> f64 {
+    comparisons
+        .iter()
+        .map(|c| c.absolute_difference)
+        .fold(0.0, f64::max)
+}
+
+/// Every entry of the published matrices (published symbol → our symbol)
+/// against our model artifact `ours`.
+pub fn matrices(
+    ctx: &Context,
+    entry: &PublishedEntry,
+    ours: &str,
+    symbols: &[(&str, &str)],
+) -> Vec<Comparison> {
+    let mut out = Vec::new();
+    for (published, our_symbol) in symbols {
+        let Some(rows) = entry.matrices.get(*published) else {
+            continue;
+        };
+        for (i, row) in rows.iter().enumerate() {
+            for (j, text) in row.iter().enumerate() {
+                let item = format!("{published}({},{})", i + 1, j + 1);
+                let value = ctx.matrix_entry(ours, our_symbol, i, j);
+                out.extend(ctx.compare(&entry.id, &item, text, value, printed_tolerance(text)));
+            }
+        }
+    }
+    out
+}

@@ -1,0 +1,1062 @@
+//! Step `case1967_runs`: Case's program of runs (Section 4.1) rebuilt as a
+//! replicated Monte Carlo — every coupled run paired with an uncoupled run on
+//! the same gust sample, many independent seeded pairs per case so that the
+//! coupling ratio η = σ_coupled/σ_uncoupled carries a 95 % interval, the
+//! Appendix D circuit emulated beside the plain statistics, one extra-length
+//! run for the critical case, and the report's claims S1–S9 judged.
+//!
+//! Each p̂_g level listed in the parameters is one variant set (Case's Table IV
+//! and his filter disagree on it by a factor 1/√k0); all variant sets run on
+//! the same gust samples (common random numbers), so their differences are
+//! not sampling noise. The first variant set is the one drawn in the figures;
+//! tables carry every variant set, named by its label.
+
+use super::case1967_model::{physical, serde_label, Case1967ModelArtifact};
+use crate::figures::{
+    eta_ratio_versus_correlation, eta_versus_nu, sigma_alpha_versus_nu, EtaPoint, EtaSeries,
+};
+use mavpc_case1967::claims::evaluate_claims;
+use mavpc_case1967::data::CaseData;
+use mavpc_case1967::model::{
+    DerivativeReading, PgLevel, SideForceTrim, TimeUnitReading, VariantSet,
+};
+use mavpc_case1967::program::{program_of_runs, Program, RunCase};
+use mavpc_case1967::reference::{uncoupled_rms, ReferenceCase};
+use mavpc_case1967::response::{ResponseSet, Variable};
+use mavpc_case1967::runs::{
+    program_samples, run_extra_length, run_program_with_progress, ExtraLengthResult, ProgramConfig,
+    ProgramResult,
+};
+use mavpc_case1967::simulate::{
+    time_history, ArmOutcome, PairOutcome, Simulation, SimulationConfig, TimeHistory,
+};
+use mavpc_case1967::statistics::{CaseSummary, Measure};
+use mavpc_engine::bench::{BenchCase, Measurement};
+use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_numerics::statistics::MeanInterval;
+use mavpc_render::figures::{Figure, Legend, Marker, Panel, Series, SeriesKind};
+use mavpc_render::tables::{format_significant, Precision, Table};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+mavpc_engine::step_params! {
+    /// Parameters of `case1967_runs`.
+    pub struct Case1967RunsParams {
+        /// Independent coupled/uncoupled pairs (gust samples of Case's run
+        /// length) per case for the first variant set (the one in the
+        /// figures). Case ran one; the default gives a 95 % interval of at
+        /// most about ±0.01 on η (the widest is Aircraft 2 at L = 500 ft).
+        replicates: u32 = 288, unit "pairs";
+        /// Pairs per case for the other variant sets (the second p̂_g level):
+        /// fewer, to keep the step near half a minute on two cores; their
+        /// intervals are about √(replicates/comparison_replicates) wider.
+        comparison_replicates: u32 = 64, unit "pairs";
+        /// Base seed of the ChaCha8 gust streams (one stream per aircraft,
+        /// scale and replicate; recorded in the outputs).
+        seed: u64 = 1967, unit "";
+        /// The p̂_g levels to simulate, one variant set each: `spectral` (the
+        /// printed filter F_y, RMS 6.92 k0σ̂), `table_iv` (Case's Table IV level,
+        /// 6.94 √k0 σ̂) or `off` (diagnostic). The first is drawn in the figures.
+        pg_levels: Vec<PgLevel> = vec![PgLevel::Spectral, PgLevel::TableIv], unit "";
+        /// Aircraft 2's t* for the real-time quantities (T = 100 s, run lengths):
+        /// `table_i` (0.168 s) or `semi_span_over_airspeed` (0.150 s); null: the
+        /// data file's reading.
+        time_unit: Option<TimeUnitReading> = None, unit "";
+        /// Aircraft 1's C_lαr: `rebuilt` (+0.92) or `as_printed` (−0.92); null:
+        /// the data file's reading.
+        clar_reading: Option<DerivativeReading> = None, unit "";
+        /// Whether C_mα̇ multiplies Dα + Dα_g (true) or only Dα (false); null:
+        /// the data file's reading.
+        cmadot_on_gust: Option<bool> = None, unit "";
+        /// Side-force trim with β0: `none` or `y0`; null: the data file's reading.
+        beta0_side_force_trim: Option<SideForceTrim> = None, unit "";
+        /// The η measure of the figures: `circuit` (Case's Appendix D variance
+        /// about the 100 s running mean, what he recorded) or `stationary`
+        /// (plain standard deviation after the burn-in). Tables and claims carry
+        /// both.
+        measure: Measure = Measure::Circuit, unit "";
+        /// Batch length of the extra-length run's batch means (≥ 10× the
+        /// longest correlation time of Aircraft 2's β, φ, r: spiral ≈ 15 s).
+        extra_length_batch_s: f64 = 300.0, unit "s";
+        /// Replicate whose gust sample the time histories (Figs 4–6) show.
+        history_replicate: u32 = 0, unit "";
+        /// Points per time-history trace (the RK4 steps are thinned to it).
+        history_points: usize = 2000, unit "1";
+        /// η axis of Figs 7–12: Case's legible top tick 1.2; the bottom is
+        /// below his 1.0 because the rebuilt model gives η < 1 in places.
+        eta_axis: [f64; 2] = [0.95, 1.2], unit "1";
+    }
+}
+
+/// The program-of-runs step.
+pub struct Case1967Runs;
+
+/// The `summary` artifact: every case's statistics per variant set (the
+/// per-pair outcomes are not kept: they are large and follow from the seed).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Case1967RunsSummary {
+    /// What the runs simulate, and the readings of the garbled report they
+    /// rest on (the `conventions` of a model artifact, listed by the report).
+    pub equation: String,
+    pub conventions: Vec<String>,
+    pub seed: u64,
+    pub run_length_s: f64,
+    pub variant_sets: Vec<VariantSetSummary>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VariantSetSummary {
+    pub variants: VariantSet,
+    pub label: String,
+    pub replicates: u32,
+    pub cases: Vec<CaseStatistics>,
+    pub extra_length: ExtraLengthSummary,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CaseStatistics {
+    pub case: RunCase,
+    pub summary: CaseSummary,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExtraLengthSummary {
+    pub case_id: String,
+    pub duration_s: f64,
+    pub batch_length_s: f64,
+    pub coupled_diverged: bool,
+    pub uncoupled_diverged: bool,
+    pub batch_eta: ResponseSet<MeanInterval>,
+    pub coupled_peak_deviation: ResponseSet<f64>,
+    pub coupled_max_abs_running_mean: ResponseSet<f64>,
+}
+
+/// Figure numbers of the η-against-ν figures: (figure, aircraft, scale).
+const ETA_FIGURES: [(u32, u8, f64); 6] = [
+    (7, 1, 500.0),
+    (8, 1, 1000.0),
+    (9, 1, 2000.0),
+    (10, 2, 500.0),
+    (11, 2, 1000.0),
+    (12, 2, 2000.0),
+];
+
+/// Fig 4 (and Fig 6): "a typical run", whose caption fragment reads
+/// "= 1.0, COUPLED" — Aircraft 2 is the only one run at ν = 1.0; L = 500 ft.
+const TYPICAL_RUN: (u8, f64, f64) = (2, 500.0, 1.0);
+/// Fig 5: coupled against uncoupled roll rate, Aircraft 2, L = 500 ft, ν = 2.0
+/// (Case shows a section of the extra-length run; here a replicate of that case).
+const ROLL_RATE_RUN: (u8, f64, f64) = (2, 500.0, 2.0);
+
+impl Step for Case1967Runs {
+    type Params = Case1967RunsParams;
+    const KIND: &'static str = "case1967_runs";
+    const VERSION: u32 = 2;
+    const SUMMARY: &'static str =
+        "Case (1967) program of runs as a replicated Monte Carlo: η with intervals, claims S1–S9, Figs 4–14";
+
+    fn inputs() -> Vec<InputSpec> {
+        vec![InputSpec::artifact(
+            "model",
+            "the validated Case aircraft data and program (case1967_model.model)",
+        )]
+    }
+
+    fn outputs(_: &Case1967RunsParams) -> Vec<OutputSpec> {
+        let mut out = vec![
+            OutputSpec::internal(
+                "summary",
+                "η, RMS and peak statistics of every case per variant set",
+            ),
+            OutputSpec::table(
+                "case1967_eta",
+                "η per case, variable, measure and variant set: mean, 95 % interval, pooled, single-pair sd, maximum",
+            ),
+            OutputSpec::table(
+                "case1967_claims",
+                "the report's claims S1–S9: claim, measured value, verdict, per variant set and measure",
+            ),
+            OutputSpec::table(
+                "case1967_uncoupled_check",
+                "uncoupled Monte Carlo RMS against the exact (Lyapunov) values",
+            ),
+            OutputSpec::table(
+                "case1967_extra_length",
+                "the extra-length run: divergence, batch-means η, peaks",
+            ),
+            OutputSpec::figure(
+                "case1967_fig_4",
+                "time histories of a typical coupled run",
+            ),
+            OutputSpec::figure(
+                "case1967_fig_5",
+                "coupled and uncoupled roll rate, A2, L = 500 ft, ν = 2.0",
+            ),
+            OutputSpec::figure(
+                "case1967_fig_6",
+                "running mean and variance estimates of a typical run",
+            ),
+        ];
+        out.extend(ETA_FIGURES.iter().map(|(n, a, l)| {
+            OutputSpec::figure(
+                &format!("case1967_fig_{n}"),
+                format!("η_β, η_φ, η_r against ν, Aircraft {a}, L = {l} ft"),
+            )
+        }));
+        out.push(OutputSpec::figure(
+            "case1967_fig_13",
+            "RMS α against ν with L as parameter, both aircraft",
+        ));
+        out.push(OutputSpec::figure(
+            "case1967_fig_14",
+            "η(ρ)/η(0) against the gust correlation ρ",
+        ));
+        out
+    }
+
+    fn run(p: &Case1967RunsParams, inputs: &Inputs, ctx: &StepContext) -> anyhow::Result<Outputs> {
+        let artifact: Case1967ModelArtifact = inputs.value("model")?;
+        let data = &artifact.data;
+        anyhow::ensure!(
+            !p.pg_levels.is_empty(),
+            "param `pg_levels`: expected at least one p̂_g level"
+        );
+        anyhow::ensure!(
+            p.replicates >= 2 && p.comparison_replicates >= 2,
+            "params `replicates`, `comparison_replicates`: expected at least 2 pairs per case for an interval, got {} and {}",
+            p.replicates,
+            p.comparison_replicates
+        );
+        let program = program_of_runs(data);
+        let extra_case = program.extra_length.first().ok_or_else(|| {
+            anyhow::anyhow!(
+                "{}: the program of runs has no extra-length row (expected one, Case's one-hour run)",
+                artifact.source
+            )
+        })?;
+        let variant_sets: Vec<VariantSet> = p
+            .pg_levels
+            .iter()
+            .map(|&pg_level| variants(p, &data.variants, pg_level))
+            .collect();
+        let configs: Vec<ProgramConfig> = variant_sets
+            .iter()
+            .enumerate()
+            .map(|(i, &variants)| ProgramConfig {
+                replicates: if i == 0 {
+                    p.replicates
+                } else {
+                    p.comparison_replicates
+                },
+                base_seed: p.seed,
+                variants,
+                simulation: SimulationConfig::default(),
+            })
+            .collect();
+
+        ctx.set_work(
+            configs
+                .iter()
+                .map(|c| program_samples(&program.cases, c.replicates))
+                .sum(),
+            "gust samples",
+        );
+        let results = configs
+            .iter()
+            .map(|config| {
+                run_program_with_progress(data, &program.cases, config, &|| ctx.advance(1))
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| anyhow::anyhow!("{}: program of runs: {e}", artifact.source))?;
+        let extra = configs
+            .par_iter()
+            .map(|config| run_extra_length(data, extra_case, config, p.extra_length_batch_s))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| anyhow::anyhow!("{}: extra-length run: {e}", artifact.source))?;
+
+        let note = provenance(&artifact, p);
+        let mut out = Outputs::new();
+        out.table("case1967_eta", eta_table(&results, &note));
+        out.table("case1967_claims", claims_table(&results, &extra, &note));
+        out.table(
+            "case1967_uncoupled_check",
+            uncoupled_check_table(data, &results, &note)?,
+        );
+        out.table(
+            "case1967_extra_length",
+            extra_length_table(&results, &extra, &note),
+        );
+        let primary = &results[0];
+        figures(&mut out, data, &program, primary, p)?;
+        out.value(
+            "summary",
+            &Case1967RunsSummary {
+                equation: "Case (1967) Eq 2.7, program of runs (Sec 4.1)".into(),
+                conventions: results
+                    .iter()
+                    .map(|r| {
+                        format!(
+                            "readings {} ({} pairs per case; `mavpc steps case1967_runs` lists the alternatives)",
+                            r.variants_label,
+                            r.replicates
+                        )
+                    })
+                    .chain(std::iter::once(format!(
+                        "figure measure = {} (`measure`; the η table gives both)",
+                        serde_label(&p.measure)
+                    )))
+                    .collect(),
+                seed: p.seed,
+                run_length_s: data.program.run_length_s.value,
+                variant_sets: results
+                    .iter()
+                    .zip(&extra)
+                    .map(|(r, e)| summarise(r, e))
+                    .collect(),
+            },
+        )?;
+        Ok(out)
+    }
+}
+
+/// The data file's readings with the parameters' overrides and `pg_level`.
+fn variants(p: &Case1967RunsParams, data: &VariantSet, pg_level: PgLevel) -> VariantSet {
+    VariantSet {
+        pg_level,
+        time_unit: p.time_unit.unwrap_or(data.time_unit),
+        clar_reading: p.clar_reading.unwrap_or(data.clar_reading),
+        cmadot_on_gust: p.cmadot_on_gust.unwrap_or(data.cmadot_on_gust),
+        beta0_side_force_trim: p
+            .beta0_side_force_trim
+            .unwrap_or(data.beta0_side_force_trim),
+    }
+}
+
+fn provenance(artifact: &Case1967ModelArtifact, p: &Case1967RunsParams) -> String {
+    format!(
+        "Simulated from {} (Case 1967 rebuilt from a poor OCR): independent coupled/uncoupled pairs of {} s per case ({} for the first variant set, {} for the others), ChaCha8 base seed {}, gust samples common to all cases of an aircraft and scale and to all variant sets. Case ran one pair per case.",
+        artifact.source,
+        artifact.data.program.run_length_s.value,
+        p.replicates,
+        p.comparison_replicates,
+        p.seed
+    )
+}
+
+fn summarise(r: &ProgramResult, e: &ExtraLengthResult) -> VariantSetSummary {
+    VariantSetSummary {
+        variants: r.variants,
+        label: r.variants_label.clone(),
+        replicates: r.replicates,
+        cases: r
+            .cases
+            .iter()
+            .map(|c| CaseStatistics {
+                case: c.case.clone(),
+                summary: c.summary.clone(),
+            })
+            .collect(),
+        extra_length: ExtraLengthSummary {
+            case_id: e.case.id.clone(),
+            duration_s: e.pair.duration_s,
+            batch_length_s: e.batch_length_s,
+            coupled_diverged: e.pair.coupled.divergence.is_some(),
+            uncoupled_diverged: e.pair.uncoupled.divergence.is_some(),
+            batch_eta: e.batch_eta.clone(),
+            coupled_peak_deviation: e.pair.coupled.peak_deviation.clone(),
+            coupled_max_abs_running_mean: e.pair.coupled.max_abs_circuit_mean.clone(),
+        },
+    }
+}
+
+const MEASURES: [Measure; 2] = [Measure::Circuit, Measure::Stationary];
+
+/// Every case's η: one row per variant set, case, variable and measure.
+fn eta_table(results: &[ProgramResult], note: &str) -> Table {
+    let mut t = Table::new(
+        "Case (1967) coupling ratio η = σ_coupled/σ_uncoupled per case: mean over pairs with its 95 % t-interval, pooled √(Σσ_c²/Σσ_u²), single-pair sd and maximum",
+        &[
+            "variants",
+            "case_id",
+            "aircraft",
+            "scale_ft",
+            "nu",
+            "rho",
+            "roll_stiffness_clphi",
+            "equilibrium_sideslip_rad",
+            "nu_from_text_reading",
+            "variable",
+            "measure",
+            "pairs",
+            "diverged_coupled",
+            "eta_mean",
+            "eta_ci95_low",
+            "eta_ci95_high",
+            "eta_pooled",
+            "eta_single_pair_sd",
+            "eta_max",
+            "peak_ratio_mean",
+        ],
+    )
+    .with_precision("eta_mean", Precision::Decimals(4))
+    .with_precision("eta_ci95_low", Precision::Decimals(4))
+    .with_precision("eta_ci95_high", Precision::Decimals(4))
+    .with_precision("eta_pooled", Precision::Decimals(4))
+    .with_precision("eta_single_pair_sd", Precision::Decimals(4))
+    .with_precision("eta_max", Precision::Decimals(4))
+    .with_precision("peak_ratio_mean", Precision::Decimals(3))
+    .note(note)
+    .note("Measures: `circuit` is Case's Appendix D variance about the 100 s running mean read at the end of the run; `stationary` the plain standard deviation after a 100 s burn-in. Pairs with a divergent arm are excluded from η (none diverged unless `diverged_coupled` > 0).")
+    .note("peak_ratio_mean: mean over pairs of the coupled over the uncoupled peak |deviation| after the burn-in (Case discusses peaks besides RMS values).");
+    for r in results {
+        for c in &r.cases {
+            let k = &c.case;
+            for v in Variable::LATERAL_ETA {
+                for measure in MEASURES {
+                    let e = c.summary.eta(measure).get(v);
+                    t.push(vec![
+                        r.variants_label.as_str().into(),
+                        k.id.as_str().into(),
+                        f64::from(k.aircraft).into(),
+                        k.scale_ft.into(),
+                        k.condition.frequency_ratio_nu.into(),
+                        k.correlation_rho.into(),
+                        k.condition.roll_stiffness_clphi.into(),
+                        k.condition.equilibrium_sideslip_rad.into(),
+                        (if k.from_text_reading { "yes" } else { "no" }).into(),
+                        v.name().into(),
+                        serde_label(&measure).into(),
+                        c.summary.n_pairs.into(),
+                        c.summary.n_diverged_coupled.into(),
+                        e.per_pair.mean.into(),
+                        e.per_pair.lower().into(),
+                        e.per_pair.upper().into(),
+                        e.pooled.into(),
+                        e.per_pair.sd.into(),
+                        e.per_pair.max.into(),
+                        c.summary.peak_ratio.get(v).mean.into(),
+                    ]);
+                }
+            }
+        }
+    }
+    t
+}
+
+fn claims_table(results: &[ProgramResult], extra: &[ExtraLengthResult], note: &str) -> Table {
+    let mut t = Table::new(
+        "Case (1967) claims S1–S9 against the replicated program: the claim, what was measured, and the verdict",
+        &["variants", "measure", "id", "claim", "measured", "verdict"],
+    )
+    .note(note)
+    .note("Judging rules: significant means outside the 95 % interval; differences within one aircraft and scale are paired (same gust samples), others Welch intervals. A trend is supported when the claimed sign is significant in at least half of the comparisons and the opposite sign in none, not supported when the opposite sign is significant more often, inconclusive otherwise. Case ran one pair per case; his single-pair values compare with the single-pair spread (eta_single_pair_sd, eta_max in case1967_eta).");
+    for (r, e) in results.iter().zip(extra) {
+        for measure in MEASURES {
+            for row in evaluate_claims(r, Some(e), measure) {
+                t.push(vec![
+                    row.variants_label.into(),
+                    serde_label(&measure).into(),
+                    row.id.into(),
+                    row.claim.into(),
+                    row.measured.into(),
+                    serde_label(&row.verdict).into(),
+                ]);
+            }
+        }
+    }
+    t
+}
+
+/// The uncoupled arms against the exact Lyapunov RMS, for every case without
+/// correlation or equilibrium sideslip (whose uncoupled arms are shared).
+fn uncoupled_check_table(
+    data: &CaseData,
+    results: &[ProgramResult],
+    note: &str,
+) -> anyhow::Result<Table> {
+    let weight =
+        1.0 - (-data.program.run_length_s.value / data.program.averaging_time_s.value).exp();
+    let mut t = Table::new(
+        "Case (1967) uncoupled runs against the exact (Lyapunov) RMS: Monte Carlo mean with its 95 % interval",
+        &[
+            "variants",
+            "case_id",
+            "variable",
+            "mc_rms_about_equilibrium",
+            "mc_ci95_low",
+            "mc_ci95_high",
+            "exact_stationary_rms",
+            "mc_circuit_rms",
+            "exact_circuit_rms",
+        ],
+    )
+    .with_all_precision(Precision::Significant(4))
+    .with_precision("variants", Precision::Plain)
+    .note(note)
+    .note("Model units (rad; p̂ = p t*, r̂ = r t*). mc_rms_about_equilibrium: √ of the mean over pairs of the mean square about equilibrium after the burn-in (unbiased for the stationary variance), its interval from the interval of the mean square. α is the coupled arm's (the short period has no lateral terms).")
+    .note(format!(
+        "exact_circuit_rms: the exact RMS about the running mean times √(1 − e^(−t/T)) = {:.4}, because Case's circuit starts from zero; approximate for responses slower than T.",
+        weight.sqrt()
+    ));
+    for r in results {
+        for c in r.cases.iter().filter(|c| {
+            c.case.correlation_rho == 0.0 && c.case.condition.equilibrium_sideslip_rad == 0.0
+        }) {
+            let exact = uncoupled_rms(
+                data.aircraft(c.case.aircraft)?,
+                &data.program,
+                &ReferenceCase {
+                    scale_ft: c.case.scale_ft,
+                    condition: c.case.condition,
+                    correlation_rho: 0.0,
+                },
+                &r.variants,
+            )?;
+            for v in Variable::ALL {
+                let square = MeanInterval::of(
+                    &c.pairs
+                        .iter()
+                        .map(|p| arm(p, v).rms_about_equilibrium.get(v).powi(2))
+                        .collect::<Vec<_>>(),
+                );
+                let circuit = MeanInterval::of(
+                    &c.pairs
+                        .iter()
+                        .map(|p| arm(p, v).circuit_rms.get(v).powi(2))
+                        .collect::<Vec<_>>(),
+                );
+                t.push(vec![
+                    r.variants_label.as_str().into(),
+                    c.case.id.as_str().into(),
+                    v.name().into(),
+                    square.mean.sqrt().into(),
+                    square.lower().max(0.0).sqrt().into(),
+                    square.upper().sqrt().into(),
+                    (*exact.stationary.get(v)).into(),
+                    circuit.mean.sqrt().into(),
+                    (exact.about_running_mean.get(v) * weight.sqrt()).into(),
+                ]);
+            }
+        }
+    }
+    Ok(t)
+}
+
+/// The arm that carries variable `v` of a pair: the uncoupled one, except α,
+/// which the coupled arm integrates (it does not depend on κ).
+fn arm(pair: &PairOutcome, v: Variable) -> &ArmOutcome {
+    if v == Variable::Alpha {
+        &pair.coupled
+    } else {
+        &pair.uncoupled
+    }
+}
+
+fn extra_length_table(results: &[ProgramResult], extra: &[ExtraLengthResult], note: &str) -> Table {
+    let mut t = Table::new(
+        "Case (1967) extra-length run (critical case): divergence, η from batch means, coupled peaks",
+        &[
+            "variants",
+            "case_id",
+            "duration_s",
+            "batch_length_s",
+            "batches",
+            "coupled_diverged",
+            "variable",
+            "batch_eta_mean",
+            "batch_eta_ci95_half_width",
+            "coupled_peak_deviation",
+            "coupled_max_abs_running_mean",
+        ],
+    )
+    .with_precision("batch_eta_mean", Precision::Decimals(4))
+    .with_precision("batch_eta_ci95_half_width", Precision::Decimals(4))
+    .with_precision("coupled_peak_deviation", Precision::Significant(3))
+    .with_precision("coupled_max_abs_running_mean", Precision::Significant(3))
+    .note(note)
+    .note("Model units (rad; r̂ = r t*). Batch means: η per non-overlapping batch after the burn-in, mean and t-interval over batches.");
+    for (r, e) in results.iter().zip(extra) {
+        for v in Variable::LATERAL_ETA {
+            let b = e.batch_eta.get(v);
+            t.push(vec![
+                r.variants_label.as_str().into(),
+                e.case.id.as_str().into(),
+                e.pair.duration_s.into(),
+                e.batch_length_s.into(),
+                b.n.into(),
+                e.pair.coupled.divergence.map_or("no", |_| "yes").into(),
+                v.name().into(),
+                b.mean.into(),
+                b.half_width_95.into(),
+                (*e.pair.coupled.peak_deviation.get(v)).into(),
+                (*e.pair.coupled.max_abs_circuit_mean.get(v)).into(),
+            ]);
+        }
+    }
+    t
+}
+
+fn symbol(v: Variable) -> &'static str {
+    match v {
+        Variable::Alpha => "α",
+        Variable::Beta => "β",
+        Variable::Phi => "φ",
+        Variable::YawRate => "r",
+        Variable::RollRate => "p",
+    }
+}
+
+/// Mean ± 95 % error bars of η points.
+fn error_bars(label: &str, points: &[EtaPoint]) -> Series {
+    Series::new(
+        label,
+        SeriesKind::ErrorBars {
+            points: points
+                .iter()
+                .map(|q| [q.nu, q.eta.mean, q.eta.lower(), q.eta.upper()])
+                .collect(),
+        },
+    )
+}
+
+/// One panel of Figs 7–12: η of one variable against ν.
+fn eta_panel(s: &EtaSeries, range: [f64; 2]) -> Panel {
+    let nu: Vec<f64> = s.points.iter().map(|q| q.nu).collect();
+    let mean: Vec<f64> = s.points.iter().map(|q| q.eta.mean).collect();
+    let spread = |sign: f64| -> Vec<f64> {
+        s.points
+            .iter()
+            .map(|q| q.eta.mean + sign * q.eta.sd)
+            .collect()
+    };
+    let v = symbol(s.variable);
+    let mut panel = Panel::new(
+        format!(
+            "η_{v} (uncoupled σ_{v} = {} {})",
+            format_significant(s.uncoupled_rms_physical, 3),
+            s.uncoupled_rms_unit
+        ),
+        "ν = (k1)_SP/(k1)_DR",
+        format!("η_{v}"),
+    )
+    .y_range(range[0], range[1])
+    .legend(Legend::UpperLeft)
+    .with(Series::band("single pair ± 1 sd", &nu, &spread(-1.0), &spread(1.0)).color(7))
+    .with(Series::line("mean over pairs", &nu, &mean).color(0))
+    .with(error_bars("95 % interval", &s.points).color(0))
+    .with(
+        Series::new("", SeriesKind::HLine { y: 1.0 })
+            .color(7)
+            .dotted(),
+    );
+    let extras = [
+        ("C_lφ = −0.05", &s.roll_stiffness_points, 3, Marker::Square),
+        (
+            "β0 = 0.1",
+            &s.equilibrium_sideslip_points,
+            1,
+            Marker::Triangle,
+        ),
+    ];
+    for (label, points, color, marker) in extras {
+        if points.is_empty() {
+            continue;
+        }
+        let x: Vec<f64> = points.iter().map(|q| q.nu).collect();
+        let y: Vec<f64> = points.iter().map(|q| q.eta.mean).collect();
+        panel.push(Series::markers(label, &x, &y, marker).color(color));
+        panel.push(error_bars("", points).color(color));
+    }
+    panel
+}
+
+fn case_at(
+    program: &Program,
+    (aircraft, scale_ft, nu): (u8, f64, f64),
+) -> anyhow::Result<&RunCase> {
+    program
+        .cases
+        .iter()
+        .find(|c| {
+            c.aircraft == aircraft
+                && c.scale_ft == scale_ft
+                && c.condition.frequency_ratio_nu == nu
+                && c.is_unstabilised()
+                && c.correlation_rho == 0.0
+        })
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "the program of runs has no unstabilised case of Aircraft {aircraft} at L = {scale_ft} ft, ν = {nu}"
+            )
+        })
+}
+
+/// The time histories of `case` on the history replicate, thinned to about
+/// `history_points` points.
+fn history(
+    data: &CaseData,
+    simulation: &Simulation,
+    case: &RunCase,
+    p: &Case1967RunsParams,
+) -> anyhow::Result<TimeHistory> {
+    let aircraft = data.aircraft(case.aircraft)?;
+    let t_star = simulation.variants.time_unit_s(aircraft);
+    let step = 2.0
+        * simulation
+            .config
+            .gust_step_asec(aircraft.break_frequency_k0(case.scale_ft));
+    let duration = data.program.run_length_s.value;
+    let steps = duration / t_star / step;
+    let every = (steps / p.history_points.max(1) as f64).ceil().max(1.0) as usize;
+    Ok(time_history(
+        simulation,
+        case,
+        p.history_replicate,
+        duration,
+        every,
+    )?)
+}
+
+/// A single-panel figure at the width of two panels, for long time axes and
+/// footnotes.
+fn wide(mut figure: Figure) -> Figure {
+    figure.width_px = 1000;
+    figure.height_px = 480;
+    figure
+}
+
+fn scaled(values: &[f64], factor: f64) -> Vec<f64> {
+    values.iter().map(|x| x * factor).collect()
+}
+
+fn figures(
+    out: &mut Outputs,
+    data: &CaseData,
+    program: &Program,
+    primary: &ProgramResult,
+    p: &Case1967RunsParams,
+) -> anyhow::Result<()> {
+    let base_note = format!(
+        "Simulated, rebuilt Case (1967) data: {} pairs × {} s per case, seed {}; {}",
+        primary.replicates, data.program.run_length_s.value, p.seed, primary.variants_label
+    );
+    let footnote = format!("{base_note}; η: {}.", serde_label(&p.measure));
+    let series = eta_versus_nu(data, primary, p.measure)?;
+    for (n, aircraft, scale) in ETA_FIGURES {
+        let of: Vec<&EtaSeries> = series
+            .iter()
+            .filter(|s| s.aircraft == aircraft && s.scale_ft == scale)
+            .collect();
+        anyhow::ensure!(
+            of.len() == Variable::LATERAL_ETA.len(),
+            "Fig {n}: the program of runs has no unstabilised cases of Aircraft {aircraft} at L = {scale} ft"
+        );
+        out.figure(
+            &format!("case1967_fig_{n}"),
+            Figure::grid(
+                format!(
+                    "Case (1967) Fig {n}: comparison of coupled and uncoupled response, Aircraft {aircraft}, L = {scale} ft — η = σ_coupled/σ_uncoupled against ν, mean over {} pairs with its 95 % interval and the single-pair spread",
+                    primary.replicates
+                ),
+                3,
+                of.iter().map(|s| eta_panel(s, p.eta_axis)).collect(),
+            )
+            .with_footnote(footnote.clone()),
+        );
+    }
+
+    let mut panels = Vec::new();
+    for aircraft in [1u8, 2] {
+        let mut panel = Panel::new(
+            format!("Aircraft {aircraft}"),
+            "ν = (k1)_SP/(k1)_DR",
+            "RMS α (rad)",
+        )
+        .legend(Legend::LowerRight);
+        for (i, s) in sigma_alpha_versus_nu(data, primary)?
+            .iter()
+            .filter(|s| s.aircraft == aircraft)
+            .enumerate()
+        {
+            let nu: Vec<f64> = s.points.iter().map(|q| q.nu).collect();
+            let exact: Vec<f64> = s.points.iter().map(|q| q.exact).collect();
+            panel.push(Series::line(format!("L = {} ft", s.scale_ft), &nu, &exact).color(i));
+            panel.push(
+                Series::new(
+                    "",
+                    SeriesKind::ErrorBars {
+                        points: s
+                            .points
+                            .iter()
+                            .map(|q| {
+                                [
+                                    q.nu,
+                                    q.monte_carlo.mean,
+                                    q.monte_carlo.lower(),
+                                    q.monte_carlo.upper(),
+                                ]
+                            })
+                            .collect(),
+                    },
+                )
+                .color(i),
+            );
+        }
+        panels.push(panel);
+    }
+    out.figure(
+        "case1967_fig_13",
+        Figure::grid(
+            "Case (1967) Fig 13: RMS α against ν with the scale L as parameter (stationary) — lines exact (Lyapunov), bars simulated mean ± 95 %",
+            2,
+            panels,
+        )
+        .with_footnote(format!("{base_note}.")),
+    );
+
+    let mut panel = Panel::new(
+        "Aircraft 2, L = 500 ft, ν = 2.0",
+        "correlation coefficient ρ",
+        "η(ρ)/η(0)",
+    )
+    .legend(Legend::UpperLeft)
+    .with(
+        Series::new("", SeriesKind::HLine { y: 1.0 })
+            .color(7)
+            .dotted(),
+    );
+    for (i, s) in eta_ratio_versus_correlation(primary, p.measure)
+        .iter()
+        .enumerate()
+    {
+        // Offset in ρ so that the three variables' bars do not hide each other.
+        let offset = 0.012 * (i as f64 - 1.0);
+        let rho: Vec<f64> = s.points.iter().map(|q| q.rho + offset).collect();
+        let mean: Vec<f64> = s.points.iter().map(|q| q.ratio.mean).collect();
+        let v = symbol(s.variable);
+        panel.push(Series::line(format!("η_{v}"), &rho, &mean).color(i));
+        panel.push(
+            Series::new(
+                "",
+                SeriesKind::ErrorBars {
+                    points: s
+                        .points
+                        .iter()
+                        .map(|q| {
+                            [
+                                q.rho + offset,
+                                q.ratio.mean,
+                                q.ratio.lower(),
+                                q.ratio.upper(),
+                            ]
+                        })
+                        .collect(),
+                },
+            )
+            .color(i),
+        );
+    }
+    out.figure(
+        "case1967_fig_14",
+        wide(
+            Figure::single(
+                "Case (1967) Fig 14: effect of α_g/β_g correlation — η(ρ)/η(0) per pair (same gust noise), mean with its 95 % interval (points offset in ρ for legibility)",
+                panel,
+            )
+            .with_footnote(footnote.clone()),
+        ),
+    );
+
+    let simulation = Simulation {
+        data,
+        variants: primary.variants,
+        config: SimulationConfig::default(),
+        base_seed: p.seed,
+    };
+    let typical = case_at(program, TYPICAL_RUN)?;
+    let typical_history = history(data, &simulation, typical, p)?;
+    let t_star = primary
+        .variants
+        .time_unit_s(data.aircraft(typical.aircraft)?);
+    let t = &typical_history.time_s;
+    let history_note = format!(
+        "Simulated from the rebuilt Case (1967) data: replicate {}, seed {}; {}.",
+        p.history_replicate, p.seed, primary.variants_label
+    );
+    let gusts = [
+        (Variable::Alpha, Some(("α_g", &typical_history.alpha_g))),
+        (Variable::Beta, Some(("β_g", &typical_history.beta_g))),
+        (Variable::Phi, None),
+        (Variable::YawRate, None),
+    ];
+    let panels = gusts
+        .iter()
+        .map(|(v, gust)| {
+            let (unit, factor) = physical(*v, t_star);
+            let mut panel = Panel::new(symbol(*v), "time (s)", format!("{} ({unit})", symbol(*v)))
+                .legend(Legend::UpperRight)
+                .with(
+                    Series::line(
+                        "coupled",
+                        t,
+                        &scaled(typical_history.coupled.response.get(*v), factor),
+                    )
+                    .color(0),
+                );
+            if let Some((name, g)) = gust {
+                panel.push(Series::line(*name, t, &scaled(g, factor)).color(7).dotted());
+            }
+            panel
+        })
+        .collect();
+    out.figure(
+        "case1967_fig_4",
+        Figure::grid(
+            format!(
+                "Case (1967) Fig 4: recorded time histories of a typical run ({}, coupled), deviations from equilibrium",
+                typical.id
+            ),
+            2,
+            panels,
+        )
+        .with_footnote(history_note.clone()),
+    );
+
+    let roll_case = case_at(program, ROLL_RATE_RUN)?;
+    let roll = history(data, &simulation, roll_case, p)?;
+    let (unit, factor) = physical(Variable::RollRate, t_star);
+    out.figure(
+        "case1967_fig_5",
+        wide(
+            Figure::single(
+                format!(
+                "Case (1967) Fig 5: comparison of coupled and uncoupled roll-rate response ({})",
+                roll_case.id
+            ),
+                Panel::new(
+                    "Aircraft 2, L = 500 ft, ν = 2.0",
+                    "time (s)",
+                    format!("p ({unit})"),
+                )
+                .with(
+                    Series::line(
+                        "uncoupled",
+                        &roll.time_s,
+                        &scaled(&roll.uncoupled.response.roll_rate_p, factor),
+                    )
+                    .color(7),
+                )
+                .with(
+                    Series::line(
+                        "coupled",
+                        &roll.time_s,
+                        &scaled(&roll.coupled.response.roll_rate_p, factor),
+                    )
+                    .color(0),
+                ),
+            )
+            .with_footnote(history_note.clone()),
+        ),
+    );
+
+    let mut panels = Vec::new();
+    for v in Variable::LATERAL_ETA {
+        let (unit, factor) = physical(v, t_star);
+        let s = symbol(v);
+        let arms = [
+            ("coupled", &typical_history.coupled, 0),
+            ("uncoupled", &typical_history.uncoupled, 7),
+        ];
+        let mut mean = Panel::new(
+            format!("running mean of {s}"),
+            "time (s)",
+            format!("mean {s} ({unit})"),
+        );
+        let mut rms = Panel::new(
+            format!("√ running variance of {s} about the mean"),
+            "time (s)",
+            format!("RMS {s} ({unit})"),
+        )
+        .legend(Legend::LowerRight);
+        for (name, arm, color) in arms {
+            mean.push(Series::line(name, t, &scaled(arm.running_mean.get(v), factor)).color(color));
+            let root: Vec<f64> = arm
+                .running_variance
+                .get(v)
+                .iter()
+                .map(|x| x.max(0.0).sqrt() * factor)
+                .collect();
+            rms.push(Series::line(name, t, &root).color(color));
+        }
+        panels.push(mean);
+        panels.push(rms);
+    }
+    out.figure(
+        "case1967_fig_6",
+        Figure::grid(
+            format!(
+                "Case (1967) Fig 6: time histories of the mean and variance estimates (Appendix D circuit, T = {} s), {}",
+                data.program.averaging_time_s.value, typical.id
+            ),
+            2,
+            panels,
+        )
+        .with_footnote(history_note),
+    );
+    Ok(())
+}
+
+/// `mavpc bench`: the whole program of runs (one variant set, the data file's
+/// readings) at the default replicate count, wall time on this machine's
+/// threads, and the widest 95 % interval on η it gives.
+pub fn bench_case() -> BenchCase {
+    BenchCase {
+        name: "case1967_runs: whole program at the default replicates",
+        run: |root| {
+            let path = root.join("data/case1967/aircraft.yaml");
+            let data = CaseData::load(&path)?;
+            let program = program_of_runs(&data);
+            let replicates = Case1967RunsParams::default().replicates;
+            let config = ProgramConfig {
+                replicates,
+                base_seed: Case1967RunsParams::default().seed,
+                variants: data.variants,
+                simulation: SimulationConfig::default(),
+            };
+            let start = std::time::Instant::now();
+            let result = run_program_with_progress(&data, &program.cases, &config, &|| {})?;
+            let seconds = start.elapsed().as_secs_f64();
+            let widest = result
+                .cases
+                .iter()
+                .flat_map(|c| {
+                    Variable::LATERAL_ETA.map(|v| {
+                        c.summary
+                            .eta(Measure::Circuit)
+                            .get(v)
+                            .per_pair
+                            .half_width_95
+                    })
+                })
+                .fold(0.0, f64::max);
+            Ok(vec![
+                Measurement::info(
+                    format!(
+                        "{} cases × {replicates} pairs, {} threads",
+                        program.cases.len(),
+                        rayon::current_num_threads()
+                    ),
+                    (program.cases.len() as u32 * replicates).into(),
+                    "pairs",
+                ),
+                Measurement::at_most("wall time of the program of runs", seconds, "s", 60.0),
+                Measurement::at_most(
+                    "widest 95 % half-width of η (β, φ, r; circuit)",
+                    widest,
+                    "1",
+                    0.01,
+                ),
+            ])
+        },
+    }
+}

@@ -1,0 +1,97 @@
+//! Chapter 5: how the published table, figures and quoted values of the
+//! polynomial chaos theory chapter are compared with ours. The chapter's
+//! example system is not identified in the text; ours is the fifth-order
+//! expansion of Eq 6-40 (the GenMAV model of Chapter 6).
+
+use mavpc_published::PublishedEntry;
+use mavpc_render::tables::{format_significant, Cell};
+use mavpc_report::assess::{axis_notes, Assessment};
+use mavpc_report::comparison::Tolerance;
+use mavpc_report::context::Context;
+
+const EXAMPLE_SYSTEM: &str = "The text does not identify the example system of Figs 5-1…5-6; ours is the fifth-order \
+expansion of Eq 6-40 (I ~ N(3.5 %, 1 %)), modes numbered as in Sec 6.5, so the curves can differ from the printed ones \
+in scale and shape.";
+
+/// The assessment of a Chapter 5 item, if it has one.
+pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
+    let id = entry.id.as_str();
+    Some(match id {
+        "table_5_1" => Assessment::new(&["expansion"]).note(
+            "A table of names (the Wiener–Askey correspondence), implemented rather than computed: the polychaos module \
+provides all four families — Hermite (Gaussian), Legendre (uniform), Jacobi (beta), Laguerre (gamma) — with Gauss \
+quadrature and exact triple products, chosen by pc_expand's `family` parameter (Hermite, as in the dissertation).",
+        ),
+        "prose_5_monte_carlo" => monte_carlo(ctx),
+        "prose_5_example_modes" => Assessment::new(&["fig_5_5", "fig_5_6"]).note(
+            "Mode labels of the unidentified example system. Our Figs 5-5 and 5-6 show the modes with the same numbers \
+(7 and 11, 3 and 6) of our expansion: phugoid modes for Fig 5-5, short-period modes for Fig 5-6.",
+        ),
+        fig if fig.starts_with("fig_5_") => {
+            let mut a = Assessment::new(&[id])
+                .note(EXAMPLE_SYSTEM)
+                .note(crate::assess_section_6_5::MODAL_SCALE);
+            if matches!(id, "fig_5_1" | "fig_5_2" | "fig_5_5") {
+                a = a.note(
+                    "The variance bounds are mean ± 3σ with Var = Σ_{k≥1} c_k²⟨φ_k²⟩ for the monic basis (E5.2).",
+                );
+            }
+            a.notes.extend(axis_notes(ctx, entry, id));
+            a
+        }
+        _ => return None,
+    })
+}
+
+/// A number of the first row of our table `table`.
+fn first_row(ctx: &Context, table: &str, column: &str) -> Option<f64> {
+    let t = ctx.table(table)?;
+    let c = t.column_index(column)?;
+    match t.rows.first()?.get(c)? {
+        Cell::Number(x) => Some(*x),
+        _ => None,
+    }
+}
+
+/// Sec 5.4.2.3: 100 Monte Carlo runs against the mean ± 3σ bounds of Fig 5-2.
+fn monte_carlo(ctx: &Context) -> Assessment {
+    let table = "ch5_monte_carlo_runs";
+    // A Gaussian state lies inside mean ± 3σ with probability erf(3/√2).
+    let gaussian_inside_pct = 100.0 * statrs::function::erf::erf(3.0 / std::f64::consts::SQRT_2);
+    let outside = first_row(ctx, table, "runs_outside_bounds");
+    let fraction = first_row(ctx, table, "fraction_of_samples_outside");
+    let mode = first_row(ctx, table, "mode");
+    Assessment::new(&[table, "fig_5_2"])
+        .with(ctx.compare_values(
+            "prose_5_monte_carlo",
+            &[
+                ("monte_carlo_runs", first_row(ctx, table, "runs")),
+                ("runs_outside_bounds", outside),
+            ],
+            Tolerance::Absolute(0.0),
+        ))
+        .with(ctx.compare_values(
+            "prose_5_monte_carlo",
+            &[(
+                "expected_fraction_inside_if_gaussian_pct",
+                Some(gaussian_inside_pct),
+            )],
+            Tolerance::default(),
+        ))
+        .deviation(format!(
+            "The example system is not identified. Ours (u under mode {} of the Eq 6-40 expansion, {} frozen-model runs) \
+has {} runs leaving the bounds at some time and {} % of all (run, time) samples outside: under a single expanded mode the \
+PC solution is a fixed random shape times one deterministic oscillation, so its σ vanishes at every zero crossing of the \
+mean while each exact frozen run, at its own frequency, does not. The printed 3 of 100 is not a property such a modal \
+comparison has in general.",
+            mode.map_or("–".into(), |m| format!("{m}")),
+            first_row(ctx, table, "runs").map_or("–".into(), |m| format!("{m}")),
+            outside.map_or("–".into(), |m| format!("{m}")),
+            fraction.map_or("–".into(), |f| format_significant(100.0 * f, 3)),
+        ))
+        .note(format!(
+            "99.7 % is the Gaussian probability of lying within ±3σ, erf(3/√2) = {} % (compared to its printed digits). \
+The bounds are mean ± 3σ (\"bound_width_sigma\"), with the variance corrected for the basis norms (E5.2).",
+            format_significant(gaussian_inside_pct, 5)
+        ))
+}

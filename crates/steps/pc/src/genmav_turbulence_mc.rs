@@ -1,0 +1,627 @@
+//! Step `genmav_turbulence_mc`: the Case (1967) machinery turned on the
+//! dissertation's GenMAV model parametric in turbulence intensity (Eq 6-40,
+//! ẋ = (A0 + Ĩ A1)x, Ĩ = I − 3.5 %):
+//!
+//! 1. a time-domain Monte Carlo with the intensity of each trajectory drawn
+//!    from the polynomial-chaos step's distribution (Ĩ ~ N(0, σ_I²), σ_I = 1 %
+//!    as in §6.5, 2 % as in §6.5.7) from the Eq 6-41 initial condition,
+//!    propagated exactly, its mean and σ with 95 % intervals against the
+//!    Hermite PC mean and σ. The PC reference is computed here with
+//!    `mavpc_numerics::polychaos` (Galerkin projection, exact propagation), not read
+//!    from the PC step, so the check does not depend on that step's settings;
+//! 2. the future work of the dissertation's §9.2: Dryden gusts drive the
+//!    model while a moving average of their intensity (Case's Appendix D
+//!    circuit) schedules it, against the same run with the intensity frozen
+//!    at its nominal value, for several averaging times.
+
+use mavpc_aero::models::ModelArtifact;
+use mavpc_aero::parametric_mc::{
+    compare_with_reference, gaussian_parameter_samples, monte_carlo_parametric,
+    scheduled_intensity_run, MonteCarloMoments, ScheduledConfig, ScheduledResult,
+};
+use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_numerics::linsys::{Matrix, ParametricStateSpace, Vector};
+use mavpc_numerics::polychaos::{
+    expand, initial, simulate_expanded, statistics, Basis, Family, InputHistory, Normalization,
+    RandomParameter, StateMoments, TimeGrid,
+};
+use mavpc_numerics::turbulence::DrydenTurbulence;
+use mavpc_render::figures::{Figure, Legend, Panel, Series, SeriesKind};
+use mavpc_render::tables::{Precision, Table};
+use rayon::prelude::*;
+
+mavpc_engine::step_params! {
+    /// Parameters of `genmav_turbulence_mc`.
+    pub struct GenmavTurbulenceMcParams {
+        /// Standard deviations σ_I of the turbulence intensity, one Monte Carlo
+        /// each (§6.5: 1 %; §6.5.7: 2 %). The first is drawn in the figure.
+        intensity_sd_pct: Vec<f64> = vec![1.0, 2.0], unit "%";
+        /// Trajectories per Monte Carlo.
+        samples: usize = 2000, unit "trajectories";
+        /// Base seed (one ChaCha8 stream per trajectory; the Dryden example
+        /// uses seed + 1).
+        seed: u64 = 2012, unit "";
+        /// Initial state (u, w, q, θ), exactly known (Eq 6-41).
+        initial_state: Vec<f64> = vec![2.0, 1.0, -0.2, 0.1], unit "m/s, m/s, rad/s, rad";
+        /// Simulated time (the dissertation's Figs 6-14…6-21 span 100 s).
+        horizon_s: f64 = 100.0, unit "s";
+        /// Output step of the Monte Carlo and PC trajectories (both exact at
+        /// the grid times).
+        step_s: f64 = 0.1, unit "s";
+        /// Hermite PC order of the reference (the dissertation uses 5).
+        pc_order: usize = 5, unit "1";
+        /// Times listed in the comparison table.
+        table_times_s: Vec<f64> = vec![0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0], unit "s";
+        /// §9.2 example: airspeed V (the GenMAV tests ran at 13 m/s, Sec 4.2.2).
+        airspeed_m_s: f64 = 13.0, unit "m/s";
+        /// §9.2 example: Dryden scale of the longitudinal gust L_u (an assumed
+        /// low-altitude value; the dissertation gives none).
+        scale_u_m: f64 = 20.0, unit "m";
+        /// §9.2 example: Dryden scale of the vertical gust L_w.
+        scale_w_m: f64 = 10.0, unit "m";
+        /// §9.2 example: averaging times T of the intensity estimate; the last
+        /// one should be long enough to freeze the schedule (η → 1).
+        averaging_times_s: Vec<f64> = vec![2.0, 5.0, 20.0, 100.0, 1.0e6], unit "s";
+        /// §9.2 example: the averaging time whose history the figure shows.
+        history_averaging_time_s: f64 = 5.0, unit "s";
+        /// §9.2 example: simulated time per averaging time.
+        scheduled_duration_s: f64 = 1200.0, unit "s";
+        /// §9.2 example: statistics start here.
+        scheduled_burn_in_s: f64 = 60.0, unit "s";
+        /// §9.2 example: gust sample step h (the RK4 step is 2h).
+        gust_step_s: f64 = 0.01, unit "s";
+    }
+}
+
+/// The GenMAV turbulence Monte Carlo step.
+pub struct GenmavTurbulenceMc;
+
+/// Turbulence intensity of the model's reference (Eq 6-39: Ĩ = I − 3.5 %).
+fn nominal_intensity_pct(model: &ParametricStateSpace) -> f64 {
+    model.parameter_reference
+}
+
+impl Step for GenmavTurbulenceMc {
+    type Params = GenmavTurbulenceMcParams;
+    const KIND: &'static str = "genmav_turbulence_mc";
+    const VERSION: u32 = 1;
+    const SUMMARY: &'static str =
+        "GenMAV Eq 6-40 with random intensity: time-domain Monte Carlo vs PC, and the §9.2 scheduled-Dryden example";
+
+    fn inputs() -> Vec<InputSpec> {
+        vec![InputSpec::artifact(
+            "model",
+            "the longitudinal model linear in turbulence intensity (linearize.model, Eq 6-40)",
+        )]
+    }
+
+    fn outputs(_: &GenmavTurbulenceMcParams) -> Vec<OutputSpec> {
+        vec![
+            OutputSpec::table(
+                "ch6_time_domain_mc_vs_pc",
+                "Monte Carlo mean and σ with 95 % intervals against the PC mean and σ, per σ_I, time and state",
+            ),
+            OutputSpec::table(
+                "ch6_time_domain_mc_vs_pc_summary",
+                "per σ_I: how often the PC moments fall in the Monte Carlo intervals, unstable and negative-intensity samples",
+            ),
+            OutputSpec::figure(
+                "ch6_time_domain_mc_vs_pc_trajectories",
+                "PC mean ± 3σ against the Monte Carlo mean ± 3 sd, four states",
+            ),
+            OutputSpec::table(
+                "ch9_scheduled_dryden",
+                "§9.2 example: intensity estimate scatter and η = σ_scheduled/σ_frozen per averaging time",
+            ),
+            OutputSpec::figure(
+                "ch9_scheduled_dryden_histories",
+                "§9.2 example: moving-average intensity, scheduled against frozen response, η against T",
+            ),
+        ]
+    }
+
+    fn run(
+        p: &GenmavTurbulenceMcParams,
+        inputs: &Inputs,
+        ctx: &StepContext,
+    ) -> anyhow::Result<Outputs> {
+        let artifact: ModelArtifact = inputs.value("model")?;
+        let model = &artifact.model;
+        let source = inputs
+            .artifacts("model")
+            .first()
+            .map_or_else(String::new, |a| a.reference.clone());
+        anyhow::ensure!(
+            !p.intensity_sd_pct.is_empty(),
+            "param `intensity_sd_pct`: expected at least one σ_I"
+        );
+        anyhow::ensure!(
+            p.initial_state.len() == model.states.len(),
+            "param `initial_state`: {} values, but {source} has {} states ({})",
+            p.initial_state.len(),
+            model.states.len(),
+            state_names(model)
+        );
+        let note = format!(
+            "Model: {} from {source}. {}",
+            artifact.equation, artifact.data_note
+        );
+        ctx.set_work(
+            (p.intensity_sd_pct.len() + p.averaging_times_s.len()) as u64,
+            "runs",
+        );
+        let checks = p
+            .intensity_sd_pct
+            .par_iter()
+            .map(|&sigma| {
+                let c = random_intensity_check(model, p, sigma);
+                ctx.advance(1);
+                c
+            })
+            .collect::<anyhow::Result<Vec<_>>>()?;
+        let turbulence = dryden(model, p);
+        let gust_entry = gust_entry(model).map_err(|e| anyhow::anyhow!("{source}: {e}"))?;
+        let scheduled = p
+            .averaging_times_s
+            .par_iter()
+            .map(|&t| {
+                // Only the run the figure shows keeps a history (≈ 2000 points).
+                let record_every = if t == p.history_averaging_time_s {
+                    (p.scheduled_duration_s / (2.0 * p.gust_step_s) / 2000.0)
+                        .ceil()
+                        .max(1.0) as usize
+                } else {
+                    0
+                };
+                let r = scheduled_intensity_run(
+                    model,
+                    &ScheduledConfig {
+                        turbulence,
+                        gust_entry: gust_entry.clone(),
+                        averaging_time: t,
+                        gust_step: p.gust_step_s,
+                        duration: p.scheduled_duration_s,
+                        burn_in: p.scheduled_burn_in_s,
+                        seed: p.seed + 1,
+                        record_every,
+                    },
+                )
+                .map_err(|e| anyhow::anyhow!("§9.2 example, T = {t} s: {e}"));
+                ctx.advance(1);
+                r
+            })
+            .collect::<anyhow::Result<Vec<_>>>()?;
+
+        let mut out = Outputs::new();
+        out.table(
+            "ch6_time_domain_mc_vs_pc",
+            comparison_table(model, &checks, p, &note),
+        );
+        out.table(
+            "ch6_time_domain_mc_vs_pc_summary",
+            summary_table(model, &checks, p, &note),
+        );
+        out.figure(
+            "ch6_time_domain_mc_vs_pc_trajectories",
+            comparison_figure(model, &checks[0], p, &note),
+        );
+        out.table(
+            "ch9_scheduled_dryden",
+            scheduled_table(model, &turbulence, &scheduled, p, &note),
+        );
+        let shown = p
+            .averaging_times_s
+            .iter()
+            .position(|t| *t == p.history_averaging_time_s)
+            .ok_or_else(|| {
+                anyhow::anyhow!(
+                    "param `history_averaging_time_s` = {}: expected one of `averaging_times_s` {:?}",
+                    p.history_averaging_time_s,
+                    p.averaging_times_s
+                )
+            })?;
+        out.figure(
+            "ch9_scheduled_dryden_histories",
+            scheduled_figure(model, &scheduled, shown, p, &note),
+        );
+        Ok(out)
+    }
+}
+
+fn state_names(model: &ParametricStateSpace) -> String {
+    model
+        .states
+        .iter()
+        .map(|s| s.name.as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Monte Carlo and PC moments of one σ_I on the same time grid.
+struct IntensityCheck {
+    sigma_pct: f64,
+    monte_carlo: MonteCarloMoments,
+    /// [state][time]
+    pc: Vec<Vec<StateMoments>>,
+    negative_intensity_samples: usize,
+}
+
+fn random_intensity_check(
+    model: &ParametricStateSpace,
+    p: &GenmavTurbulenceMcParams,
+    sigma_pct: f64,
+) -> anyhow::Result<IntensityCheck> {
+    let grid = TimeGrid::to_horizon(p.step_s, p.horizon_s)?;
+    let samples = gaussian_parameter_samples(sigma_pct, p.samples, p.seed);
+    let x0 = Vector::from_column_slice(&p.initial_state);
+    let monte_carlo = monte_carlo_parametric(model, &x0, &samples, grid.dt_s, grid.n_steps)?;
+    let basis = Basis::new(Family::Hermite, p.pc_order, Normalization::Monic)?;
+    // The model's parameter is the deviation Ĩ (mean 0), as the samples.
+    let parameter = RandomParameter::from_mean_std(Family::Hermite, 0.0, sigma_pct)?;
+    let expanded = expand(model, &basis, &parameter)?;
+    let trajectory = simulate_expanded(
+        &expanded,
+        &initial::deterministic(&basis, &p.initial_state),
+        &grid,
+        &InputHistory::Zero,
+    )?;
+    let pc = (0..model.states.len())
+        .map(|i| statistics::state_moments(&basis, &trajectory, i))
+        .collect::<Result<Vec<_>, _>>()?;
+    let nominal = nominal_intensity_pct(model);
+    Ok(IntensityCheck {
+        sigma_pct,
+        monte_carlo,
+        pc,
+        negative_intensity_samples: samples.iter().filter(|s| nominal + **s < 0.0).count(),
+    })
+}
+
+/// [time][state] series of one PC moment.
+fn pc_series(check: &IntensityCheck, get: fn(&StateMoments) -> f64) -> Vec<Vec<f64>> {
+    (0..check.monte_carlo.time.len())
+        .map(|k| check.pc.iter().map(|s| get(&s[k])).collect())
+        .collect()
+}
+
+fn comparison_table(
+    model: &ParametricStateSpace,
+    checks: &[IntensityCheck],
+    p: &GenmavTurbulenceMcParams,
+    note: &str,
+) -> Table {
+    let mut t = Table::new(
+        format!(
+            "Time-domain Monte Carlo of the GenMAV model with I = {} % + Ĩ, Ĩ ~ N(0, σ_I²) drawn per trajectory, from the Eq 6-41 initial condition, against Hermite PC of order {}",
+            nominal_intensity_pct(model),
+            p.pc_order
+        ),
+        &[
+            "intensity_sd_pct",
+            "time_s",
+            "state",
+            "unit",
+            "mc_mean",
+            "mc_mean_ci95_half_width",
+            "pc_mean",
+            "mc_sd",
+            "mc_sd_ci95_low",
+            "mc_sd_ci95_high",
+            "pc_sd",
+            "mc_skewness",
+            "pc_skewness",
+            "mc_fraction_outside_3sd",
+        ],
+    )
+    .with_all_precision(Precision::Significant(4))
+    .with_precision("intensity_sd_pct", Precision::Plain)
+    .with_precision("time_s", Precision::Plain)
+    .note(note)
+    .note(format!(
+        "{} trajectories per σ_I, each propagated exactly (e^(A(Ĩ)Δt)); one ChaCha8 stream per trajectory, base seed {}. The PC moments are computed in this step from the same model (Galerkin projection, exact propagation), not read from the PC step. sd intervals: chi-square (exact for Gaussian states).",
+        p.samples, p.seed
+    ));
+    for c in checks {
+        let mc = &c.monte_carlo;
+        for &time in &p.table_times_s {
+            let Some(k) = mc
+                .time
+                .iter()
+                .position(|x| (x - time).abs() < 1e-9 * p.step_s.max(1.0))
+            else {
+                continue;
+            };
+            for (i, s) in model.states.iter().enumerate() {
+                let pc = &c.pc[i][k];
+                t.push(vec![
+                    c.sigma_pct.into(),
+                    mc.time[k].into(),
+                    s.name.as_str().into(),
+                    s.unit.as_str().into(),
+                    mc.mean[k][i].into(),
+                    mc.mean_half_width_95[k][i].into(),
+                    pc.mean.into(),
+                    mc.sd[k][i].into(),
+                    mc.sd_lower_95[k][i].into(),
+                    mc.sd_upper_95[k][i].into(),
+                    pc.std_dev.into(),
+                    mc.skewness[k][i].into(),
+                    pc.skewness.into(),
+                    mc.fraction_outside_3sd[k][i].into(),
+                ]);
+            }
+        }
+    }
+    t
+}
+
+fn summary_table(
+    model: &ParametricStateSpace,
+    checks: &[IntensityCheck],
+    p: &GenmavTurbulenceMcParams,
+    note: &str,
+) -> Table {
+    let mut t = Table::new(
+        "Time-domain Monte Carlo against PC, whole trajectories: fraction of (time, state) points where the PC moment lies in the Monte Carlo 95 % interval",
+        &[
+            "intensity_sd_pct",
+            "samples",
+            "pc_mean_inside_fraction",
+            "pc_sd_inside_fraction",
+            "worst_mean_deviation_half_widths",
+            "unstable_samples",
+            "negative_intensity_samples",
+            "max_fraction_outside_3sd",
+        ],
+    )
+    .with_precision("pc_mean_inside_fraction", Precision::Decimals(3))
+    .with_precision("pc_sd_inside_fraction", Precision::Decimals(3))
+    .with_precision("worst_mean_deviation_half_widths", Precision::Significant(3))
+    .with_precision("max_fraction_outside_3sd", Precision::Decimals(4))
+    .note(note)
+    .note(format!(
+        "Every grid time from t = 0 counts (at t = 0 both spreads are zero). A 95 % interval misses its target in about 5 % of points by chance (neighbouring times are strongly correlated, so the fraction varies more than binomially). Unstable: eig(A0 + Ĩ A1) with a positive real part. Negative intensity: {} % + Ĩ < 0 (kept, to test the PC algebra on the same Gaussian law). The dissertation's Fig 5-2 found 3 of 100 paths outside ±3σ.",
+        nominal_intensity_pct(model)
+    ));
+    for c in checks {
+        let mean = pc_series(c, |m| m.mean);
+        let sd = pc_series(c, |m| m.std_dev);
+        let agreement = compare_with_reference(&c.monte_carlo, &mean, &sd);
+        let mc = &c.monte_carlo;
+        let max_outside = mc
+            .fraction_outside_3sd
+            .iter()
+            .flatten()
+            .copied()
+            .fold(0.0, f64::max);
+        let (inside_mean, inside_sd, worst) =
+            agreement.map_or((f64::NAN, f64::NAN, f64::NAN), |a| {
+                (
+                    a.mean_inside_fraction,
+                    a.sd_inside_fraction,
+                    a.worst_mean_deviation,
+                )
+            });
+        t.push(vec![
+            c.sigma_pct.into(),
+            p.samples.into(),
+            inside_mean.into(),
+            inside_sd.into(),
+            worst.into(),
+            mc.unstable_samples.into(),
+            c.negative_intensity_samples.into(),
+            max_outside.into(),
+        ]);
+    }
+    t
+}
+
+fn comparison_figure(
+    model: &ParametricStateSpace,
+    check: &IntensityCheck,
+    p: &GenmavTurbulenceMcParams,
+    note: &str,
+) -> Figure {
+    let mc = &check.monte_carlo;
+    let t = &mc.time;
+    let panels = model
+        .states
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let pc = &check.pc[i];
+            let pc_mean: Vec<f64> = pc.iter().map(|m| m.mean).collect();
+            let band = |sign: f64| -> Vec<f64> {
+                pc.iter().map(|m| m.mean + sign * 3.0 * m.std_dev).collect()
+            };
+            let mc_line = |sign: f64| -> Vec<f64> {
+                (0..t.len())
+                    .map(|k| mc.mean[k][i] + sign * 3.0 * mc.sd[k][i])
+                    .collect()
+            };
+            Panel::new(
+                s.name.as_str(),
+                "time (s)",
+                format!("{} ({})", s.name, s.unit),
+            )
+            .legend(Legend::UpperRight)
+            .with(Series::band("PC mean ± 3σ", t, &band(-1.0), &band(1.0)).color(0))
+            .with(Series::line("PC mean", t, &pc_mean).color(0))
+            .with(
+                Series::line("Monte Carlo mean", t, &mc_line(0.0))
+                    .color(1)
+                    .dashed(),
+            )
+            .with(
+                Series::line("Monte Carlo mean ± 3 sd", t, &mc_line(1.0))
+                    .color(1)
+                    .dotted(),
+            )
+            .with(Series::line("", t, &mc_line(-1.0)).color(1).dotted())
+        })
+        .collect();
+    Figure::grid(
+        format!(
+            "GenMAV response with random turbulence intensity (σ_I = {} %): Hermite PC (order {}) against a time-domain Monte Carlo of {} trajectories",
+            check.sigma_pct, p.pc_order, p.samples
+        ),
+        2,
+        panels,
+    )
+    .with_footnote(note)
+}
+
+/// Isotropic Dryden turbulence at the model's nominal intensity:
+/// σ_u = σ_v = σ_w = I·V/100.
+fn dryden(model: &ParametricStateSpace, p: &GenmavTurbulenceMcParams) -> DrydenTurbulence {
+    let sigma = nominal_intensity_pct(model) / 100.0 * p.airspeed_m_s;
+    DrydenTurbulence {
+        airspeed: p.airspeed_m_s,
+        sigma_u: sigma,
+        sigma_v: sigma,
+        sigma_w: sigma,
+        scale_u: p.scale_u_m,
+        scale_v: p.scale_w_m,
+        scale_w: p.scale_w_m,
+    }
+}
+
+/// The air-relative perturbation of the gusts: −u_g on u and −w_g on w
+/// (body-axis velocities; the aerodynamic forces depend on x − E·g's
+/// complement, i.e. on the velocity relative to the air).
+fn gust_entry(model: &ParametricStateSpace) -> Result<Matrix, String> {
+    let index = |name: &str| {
+        model
+            .states
+            .iter()
+            .position(|s| s.name == name)
+            .ok_or_else(|| {
+                format!(
+                    "expected a state named `{name}` for the gust input, the model has {}",
+                    state_names(model)
+                )
+            })
+    };
+    let mut e = Matrix::zeros(model.states.len(), 2);
+    e[(index("u")?, 0)] = -1.0;
+    e[(index("w")?, 1)] = -1.0;
+    Ok(e)
+}
+
+fn scheduled_table(
+    model: &ParametricStateSpace,
+    turbulence: &DrydenTurbulence,
+    runs: &[ScheduledResult],
+    p: &GenmavTurbulenceMcParams,
+    note: &str,
+) -> Table {
+    let mut columns = vec![
+        "averaging_time_s".to_owned(),
+        "intensity_mean_pct".into(),
+        "intensity_relative_sd".into(),
+        "predicted_intensity_relative_sd".into(),
+    ];
+    for s in &model.states {
+        columns.push(format!("eta_{}", s.name));
+    }
+    for s in &model.states {
+        columns.push(format!(
+            "rms_frozen_{}_{}",
+            s.name,
+            s.unit.replace('/', "_per_")
+        ));
+    }
+    let names: Vec<&str> = columns.iter().map(String::as_str).collect();
+    let mut t = Table::new(
+        format!(
+            "Dissertation §9.2 example: Dryden gusts (V = {} m/s, σ_u = σ_w = {:.4} m/s, L_u = {} m, L_w = {} m) drive the model while a moving average of the intensity schedules it; η = σ_scheduled/σ_frozen on the same gust sample",
+            turbulence.airspeed, turbulence.sigma_u, turbulence.scale_u, turbulence.scale_w
+        ),
+        &names,
+    )
+    .with_all_precision(Precision::Significant(4))
+    .with_precision("averaging_time_s", Precision::Plain)
+    .note(note)
+    .note(format!(
+        "I(t) = 100·√v(t)/V with v Case's Appendix D running variance of u_g (time constant T). Frozen: the model at the nominal intensity {} %. {} s per run after a {} s burn-in, gust step {} s, seed {}. Predicted relative sd of I: ½√(τ_u/T), τ_u = L_u/V. As T grows the schedule freezes and η → 1.",
+        nominal_intensity_pct(model),
+        p.scheduled_duration_s,
+        p.scheduled_burn_in_s,
+        p.gust_step_s,
+        p.seed + 1
+    ));
+    for (r, &time) in runs.iter().zip(&p.averaging_times_s) {
+        let mut row = vec![
+            time.into(),
+            r.intensity_mean_pct.into(),
+            r.intensity_relative_sd.into(),
+            r.predicted_intensity_relative_sd.into(),
+        ];
+        row.extend(r.eta.iter().map(|&e| e.into()));
+        row.extend(r.rms_frozen.iter().map(|&e| e.into()));
+        t.push(row);
+    }
+    t
+}
+
+fn scheduled_figure(
+    model: &ParametricStateSpace,
+    runs: &[ScheduledResult],
+    shown: usize,
+    p: &GenmavTurbulenceMcParams,
+    note: &str,
+) -> Figure {
+    let r = &runs[shown];
+    let h = &r.history;
+    let intensity = Panel::new(
+        format!(
+            "moving-average intensity, T = {} s",
+            p.averaging_times_s[shown]
+        ),
+        "time (s)",
+        "I (%)",
+    )
+    .with(Series::line("I(t)", &h.time, &h.intensity_pct).color(0))
+    .with(
+        Series::new(
+            format!("nominal {} %", r.nominal_intensity_pct),
+            SeriesKind::HLine {
+                y: r.nominal_intensity_pct,
+            },
+        )
+        .color(7)
+        .dashed(),
+    );
+    let pitch = model
+        .states
+        .iter()
+        .position(|s| s.name == "theta")
+        .unwrap_or(model.states.len() - 1);
+    let state = &model.states[pitch];
+    let column = |rows: &[Vec<f64>]| -> Vec<f64> { rows.iter().map(|x| x[pitch]).collect() };
+    let response = Panel::new(
+        format!("{} response", state.name),
+        "time (s)",
+        format!("{} ({})", state.name, state.unit),
+    )
+    .with(Series::line("frozen intensity", &h.time, &column(&h.frozen)).color(7))
+    .with(Series::line("scheduled", &h.time, &column(&h.scheduled)).color(0));
+    let mut eta = Panel::new("η = σ_scheduled/σ_frozen", "averaging time T (s)", "η")
+        .x_log()
+        .legend(Legend::UpperRight)
+        .with(
+            Series::new("", SeriesKind::HLine { y: 1.0 })
+                .color(7)
+                .dotted(),
+        );
+    for (i, s) in model.states.iter().enumerate() {
+        let y: Vec<f64> = runs.iter().map(|r| r.eta[i]).collect();
+        eta.push(Series::line(format!("η_{}", s.name), &p.averaging_times_s, &y).color(i));
+    }
+    Figure::grid(
+        "Dissertation §9.2 future work: Dryden turbulence drives the GenMAV model while a moving average of its intensity schedules A(I), against the same gusts with the intensity frozen",
+        3,
+        vec![intensity, response, eta],
+    )
+    .with_footnote(note)
+}
