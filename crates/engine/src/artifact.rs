@@ -1,5 +1,6 @@
 //! Artifacts: what steps return and what downstream steps receive.
 
+use crate::ids::ArtifactName;
 use mavpc_render::figures::Figure;
 use mavpc_render::tables::Table;
 use serde::de::DeserializeOwned;
@@ -30,32 +31,40 @@ impl Outputs {
         Self::default()
     }
 
-    pub fn table(&mut self, name: &str, table: Table) -> &mut Self {
-        self.items.insert(name.to_owned(), Artifact::Table(table));
+    pub fn table(&mut self, name: impl ArtifactName, table: Table) -> &mut Self {
+        self.items
+            .insert(name.artifact_name().to_owned(), Artifact::Table(table));
         self
     }
 
-    pub fn figure(&mut self, name: &str, figure: Figure) -> &mut Self {
-        self.items.insert(name.to_owned(), Artifact::Figure(figure));
+    pub fn figure(&mut self, name: impl ArtifactName, figure: Figure) -> &mut Self {
+        self.items
+            .insert(name.artifact_name().to_owned(), Artifact::Figure(figure));
         self
     }
 
     /// Stores `value` serialized with serde.
-    pub fn value<T: Serialize>(&mut self, name: &str, value: &T) -> anyhow::Result<&mut Self> {
+    pub fn value<T: Serialize>(
+        &mut self,
+        name: impl ArtifactName,
+        value: &T,
+    ) -> anyhow::Result<&mut Self> {
+        let name = name.artifact_name();
         let v = serde_json::to_value(value)
             .map_err(|e| anyhow::anyhow!("artifact `{name}` does not serialize: {e}"))?;
         self.items.insert(name.to_owned(), Artifact::Value(v));
         Ok(self)
     }
 
-    pub fn text(&mut self, name: &str, text: String) -> &mut Self {
-        self.items.insert(name.to_owned(), Artifact::Text(text));
+    pub fn text(&mut self, name: impl ArtifactName, text: String) -> &mut Self {
+        self.items
+            .insert(name.artifact_name().to_owned(), Artifact::Text(text));
         self
     }
 
     /// The artifact `name`, if the step returned it.
-    pub fn get(&self, name: &str) -> Option<&Artifact> {
-        self.items.get(name)
+    pub fn get(&self, name: impl ArtifactName) -> Option<&Artifact> {
+        self.items.get(name.artifact_name())
     }
 
     pub fn names(&self) -> impl Iterator<Item = &str> {

@@ -10,6 +10,7 @@ pub mod cache;
 mod config;
 pub mod dag;
 mod harness;
+mod ids;
 pub mod manifest;
 mod progress;
 mod publish;
@@ -19,6 +20,7 @@ mod step;
 pub use artifact::{Artifact, Outputs, UpstreamArtifact};
 pub use config::{ConfigError, ConfigErrorKind, Pipeline, SlotBinding, Source, StepInstance};
 pub use harness::StepRun;
+pub use ids::{ArtifactName, FigureId, ModelId, TableId, Untyped, ValueId};
 pub use progress::{
     default_reporter, human_seconds, Outcome, PlainReporter, Reporter, SilentReporter, StepProgress,
 };

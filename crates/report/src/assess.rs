@@ -130,7 +130,11 @@ pub fn verdict(ctx: &Context, entry: &PublishedEntry, a: &Assessment) -> Verdict
 
 /// Checks that our figure's data lie inside the published axes, panel by
 /// panel (published panels in order, or the single `axes`), as notes.
-pub fn axis_notes(ctx: &Context, entry: &PublishedEntry, figure: &str) -> Vec<String> {
+pub fn axis_notes(
+    ctx: &Context,
+    entry: &PublishedEntry,
+    figure: impl mavpc_engine::ArtifactName,
+) -> Vec<String> {
     let Some(fig) = ctx.artifact(figure).and_then(|a| a.decode::<Figure>().ok()) else {
         return Vec::new();
     };

@@ -3,9 +3,10 @@
 
 use crate::comparison::{check, Printed, Tolerance};
 use crate::errata::{self, Erratum};
-use mavpc_engine::UpstreamArtifact;
+use mavpc_engine::{ArtifactName, TableId, UpstreamArtifact, ValueId};
 use mavpc_published::{PublishedDocument, PublishedEntry};
 use mavpc_render::tables::{Cell, Table};
+use serde::de::DeserializeOwned;
 use std::collections::BTreeMap;
 
 /// A chapter's assessments: the assessment of a published item, or None if
@@ -80,7 +81,8 @@ impl<'a> Context<'a> {
     }
 
     /// An artifact by reference (`avl_scaling.model`) or by unique name (`table_6_1`).
-    pub fn artifact(&self, name: &str) -> Option<&'a UpstreamArtifact> {
+    pub fn artifact(&self, name: impl ArtifactName) -> Option<&'a UpstreamArtifact> {
+        let name = name.artifact_name();
         self.by_reference
             .get(name)
             .or_else(|| self.artifacts.get(name))
@@ -92,8 +94,26 @@ impl<'a> Context<'a> {
         self.by_reference.values().copied()
     }
 
-    pub fn table(&self, name: &str) -> Option<&Table> {
-        self.tables.get(name)
+    pub fn table(&self, name: impl ArtifactName) -> Option<&Table> {
+        self.tables.get(name.artifact_name())
+    }
+
+    /// The rows of our table `id` as the type the step filled them from
+    /// (none if the table is absent).
+    ///
+    /// # Panics
+    /// If the table does not have the columns of `R` (the step and its id
+    /// disagree: a programming error).
+    pub fn rows<R: DeserializeOwned>(&self, id: &TableId<R>) -> Vec<R> {
+        self.table(id).map_or_else(Vec::new, |t| {
+            t.rows()
+                .unwrap_or_else(|e| panic!("table `{}`: {e}", id.id()))
+        })
+    }
+
+    /// Our value artifact `id`, decoded (none if absent or of another shape).
+    pub fn decode<T: DeserializeOwned>(&self, id: &ValueId<T>) -> Option<T> {
+        self.artifact(id)?.decode().ok()
     }
 
     pub fn published(&self, id: &str) -> Option<&PublishedEntry> {
@@ -106,14 +126,20 @@ impl<'a> Context<'a> {
     }
 
     /// The artifact's JSON value, if it exists.
-    pub fn value(&self, name: &str) -> Option<&serde_json::Value> {
+    pub fn value(&self, name: impl ArtifactName) -> Option<&serde_json::Value> {
         self.artifact(name).map(|a| &a.value)
     }
 
     /// Entry (`row`, `column`), 0-based, of matrix `symbol` of our model
     /// artifact `name` (one JSON object with each matrix under its symbol as an
     /// array of rows, as published in `results/models/<name>.json`).
-    pub fn matrix_entry(&self, name: &str, symbol: &str, row: usize, column: usize) -> Option<f64> {
+    pub fn matrix_entry(
+        &self,
+        name: impl ArtifactName,
+        symbol: &str,
+        row: usize,
+        column: usize,
+    ) -> Option<f64> {
         self.value(name)?
             .get(symbol)?
             .get(row)?
@@ -123,7 +149,13 @@ impl<'a> Context<'a> {
 
     /// A number in our table `table`: the row whose `key_column` cell equals
     /// `key` (text or number text), column `column`.
-    pub fn cell(&self, table: &str, key_column: &str, key: &str, column: &str) -> Option<f64> {
+    pub fn cell(
+        &self,
+        table: impl ArtifactName,
+        key_column: &str,
+        key: &str,
+        column: &str,
+    ) -> Option<f64> {
         let t = self.table(table)?;
         let k = t.column_index(key_column)?;
         let c = t.column_index(column)?;
@@ -137,7 +169,12 @@ impl<'a> Context<'a> {
     }
 
     /// A number in our table: the first row whose cells in `keys` match.
-    pub fn cell_where(&self, table: &str, keys: &[(&str, &str)], column: &str) -> Option<f64> {
+    pub fn cell_where(
+        &self,
+        table: impl ArtifactName,
+        keys: &[(&str, &str)],
+        column: &str,
+    ) -> Option<f64> {
         let t = self.table(table)?;
         let c = t.column_index(column)?;
         let idx: Vec<(usize, &str)> = keys
@@ -188,7 +225,7 @@ impl<'a> Context<'a> {
     pub fn compare_table(
         &self,
         entry: &str,
-        ours: &str,
+        ours: impl ArtifactName,
         key: &[(&str, &str)],
         columns: &[(&str, &str)],
         tolerance: Tolerance,
@@ -221,7 +258,7 @@ impl<'a> Context<'a> {
                 let Some(Some(text)) = row.get(j) else {
                     continue;
                 };
-                let value = self.cell_where(ours, &keys, oc);
+                let value = self.cell_where(&ours, &keys, oc);
                 let item = if label.is_empty() {
                     format!("row {}, {pc}", i + 1)
                 } else {

@@ -1,7 +1,16 @@
 //! Chapter 4: how each published table, figure, equation and quoted value is
 //! compared with ours.
 
+use crate::dynamic_regression::{ids, IntensityRow, DIHEDRAL, SWEEP, TABLE_4_12};
+use crate::static_tunnel::{
+    NrmsdSummaryRow, PercentChangeRow, SlopeRow, FIG_4_3, FIG_4_4, FIG_4_5, FIG_4_6, FIG_4_7,
+    NEUTRAL_POINT, NRMSD_SUMMARY, PERCENT_CHANGES, TABLE_4_1, TABLE_4_10, TABLE_4_11, TABLE_4_2,
+    TABLE_4_3, TABLE_4_4, TABLE_4_5, TABLE_4_6, TABLE_4_7, TABLE_4_8, TABLE_4_9,
+};
+use mavpc_aero::tunnel::DynamicFamily;
+use mavpc_engine::TableId;
 use mavpc_published::PublishedEntry;
+use mavpc_render::tables::{format_significant, QuantityRow};
 use mavpc_report::assess::{axis_notes, Assessment};
 use mavpc_report::comparison::Tolerance;
 use mavpc_report::context::Context;
@@ -11,57 +20,35 @@ const CONFIGURATION_KEY: [(&str, &str); 2] = [
     ("turbulence_intensity_pct", "turbulence_intensity_pct"),
 ];
 
+/// The derivative symbols of Tables 4-1…4-5, in order.
+const DERIVATIVES: [&str; 5] = ["Lα", "MYα", "Yβ", "MXβ", "MZβ"];
+
+/// Whether `id` names one of `tables`.
+fn one_of(id: &str, tables: &[TableId]) -> bool {
+    tables.iter().any(|t| t.is(id))
+}
+
 /// The assessment of a Chapter 4 item, if it has one.
 pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
     let id = entry.id.as_str();
     Some(match id {
-        "table_4_1" | "table_4_2" => nrmsd(ctx, id, &[("beta_0", "beta_0"), ("beta_3", "beta_-3"), ("beta_6", "beta_-6"), ("beta_9", "beta_-9")])
+        _ if one_of(id, &[TABLE_4_1, TABLE_4_2]) => nrmsd(ctx, id, &[("beta_0", "beta_0"), ("beta_3", "beta_-3"), ("beta_6", "beta_-6"), ("beta_9", "beta_-9")])
             .note("The printed column headers read β = 0, 3, 6, 9; the test matrix and the signs of the data are β = 0, −3, −6, −9."),
-        "table_4_3" | "table_4_4" | "table_4_5" => nrmsd(
+        _ if one_of(id, &[TABLE_4_3, TABLE_4_4, TABLE_4_5]) => nrmsd(
             ctx,
             id,
             &[("alpha_-5", "alpha_-5"), ("alpha_0", "alpha_0"), ("alpha_5", "alpha_5"), ("alpha_10", "alpha_10"), ("alpha_15", "alpha_15")],
         ),
-        "table_4_6" => table_4_6(ctx),
-        "table_4_7" | "table_4_9" => slopes(ctx, id, "N"),
-        "table_4_8" | "table_4_10" | "table_4_11" => slopes(ctx, id, "Nm"),
-        "table_4_12" => {
-            let ours = |grid: &str| ctx.cell("table_4_12", "grid", grid, "turbulence_intensity_pct");
-            let rows = [("None", "none"), ("Grid 1", "grid1"), ("Grid 2", "grid2")];
-            let printed = ctx.published(id)?;
-            let comparisons = rows
-                .iter()
-                .zip(&printed.rows)
-                .filter_map(|((label, grid), row)| {
-                    ctx.compare(id, label, row.get(1)?.as_deref()?, ours(grid), Tolerance::default())
-                })
-                .collect();
-            Assessment::new(&["table_4_12"]).with(comparisons).note(
-                "The intensities are design levels carried by the data files, not measured by mavpc.",
-            )
-        }
-        "table_4_13" | "table_4_14" | "table_4_15" | "table_4_16" => Assessment::new(&[id])
+        _ if TABLE_4_6.is(id) => table_4_6(ctx, entry),
+        _ if one_of(id, &[TABLE_4_7, TABLE_4_9]) => slopes(ctx, id, "N"),
+        _ if one_of(id, &[TABLE_4_8, TABLE_4_10, TABLE_4_11]) => slopes(ctx, id, "Nm"),
+        _ if TABLE_4_12.is(id) => table_4_12(ctx, entry),
+        _ if [&SWEEP, &DIHEDRAL].iter().any(|f| f.natural.is(id) || f.coded.is(id)) => Assessment::new(&[id])
             .with(ctx.compare_table(id, id, &[("term", "term")], &[("CL", "CL"), ("CD", "CD"), ("CM", "CM")], Tolerance::default()))
             .note("Coefficients are compared to the printed three significant figures; 0 marks a term removed by the backward elimination. The term sets are those of the published models."),
-        "eq_4_10" => Assessment::new(&["ch4_neutral_point", "table_4_7", "table_4_8"]).with(ctx.compare_values(
-            id,
-            &[
-                ("my_alpha_Nm_per_deg", ctx.cell_where("table_4_8", &CONFIGURATION[0], "mean_Nm_per_deg")),
-                ("lift_alpha_N_per_deg", ctx.cell_where("table_4_7", &CONFIGURATION[0], "mean_N_per_deg")),
-                ("x_np_unswept_m", neutral_point(ctx, "x_np_unswept_m")),
-            ],
-            Tolerance::default(),
-        )),
-        "eq_4_11" => Assessment::new(&["ch4_neutral_point", "table_4_7", "table_4_8"]).with(ctx.compare_values(
-            id,
-            &[
-                ("my_alpha_Nm_per_deg", ctx.cell_where("table_4_8", &CONFIGURATION[1], "mean_Nm_per_deg")),
-                ("lift_alpha_N_per_deg", ctx.cell_where("table_4_7", &CONFIGURATION[1], "mean_N_per_deg")),
-                ("x_np_swept_m", neutral_point(ctx, "x_np_swept_m")),
-            ],
-            Tolerance::default(),
-        )),
-        "eq_4_12" => Assessment::new(&["ch4_neutral_point"]).with(ctx.compare_values(
+        "eq_4_10" => neutral_point_equation(ctx, id, 0, "x_np_unswept_m"),
+        "eq_4_11" => neutral_point_equation(ctx, id, 1, "x_np_swept_m"),
+        "eq_4_12" => Assessment::new(&[NEUTRAL_POINT.id()]).with(ctx.compare_values(
             id,
             &[
                 ("delta_x_np_m", neutral_point(ctx, "delta_x_np_m")),
@@ -71,7 +58,7 @@ pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
             Tolerance::default(),
         ))
         .note("\"Could have moved up to 3.2 cm\" is the MAC shift of Eq 4-14, compared with ours."),
-        "eq_4_14" => Assessment::new(&["ch4_neutral_point"])
+        "eq_4_14" => Assessment::new(&[NEUTRAL_POINT.id()])
             .with(ctx.compare_values(
                 id,
                 &[
@@ -82,35 +69,20 @@ pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
             ))
             .note(format!(
                 "Eq 4-14 projects the sweep with sin Λ; the standard leading-edge offset of the MAC uses tan Λ and gives {} m.",
-                neutral_point(ctx, "x_mac_shift_tangent_m").map_or("–".into(), |v| mavpc_render::tables::format_significant(v, 3))
+                neutral_point(ctx, "x_mac_shift_tangent_m").map_or("–".into(), |v| format_significant(v, 3))
             )),
-        "prose_4_geometry" => Assessment::new(&["ch4_neutral_point"])
+        "prose_4_geometry" => Assessment::new(&[NEUTRAL_POINT.id()])
             .with(ctx.compare_values(id, &[("aspect_ratio", neutral_point(ctx, "aspect_ratio"))], Tolerance::default()))
             .note("Span, area and chords are inputs of the analysis (step parameters), not results."),
         "prose_4_percentages" => percentages(ctx),
         "prose_4_nrmsd" => nrmsd_claim(ctx),
-        "fig_4_10" | "fig_4_11" => {
-            let family = if id == "fig_4_10" { "sweep" } else { "dihedral" };
-            let section = format!("ch4_{family}_turbulence_section");
-            let maximum = ctx.cell(&section, "quantity", "cl_max_intensity_pct", "value");
-            let mut a = Assessment::new(&[id, section.as_str()]).note(format!(
-                "The CL maximum lies at I = {} % (the text: \"between 2 % and 3 %\").",
-                maximum.map_or("–".into(), |v| mavpc_render::tables::format_significant(v, 4))
-            ));
-            a.notes.extend(axis_notes(ctx, entry, id));
-            if id == "fig_4_10" {
-                a = a.note(
-                    "At the stated Λ = 30° the CM curve cannot lie on the printed CM axis (−0.45 … 0): the printed natural model gives −0.545 … −0.492 there, and Λ = 0 would fit (−0.44 … −0.39). The figure image is not available to settle how it was drawn; ours is drawn at the stated conditions.",
-                );
-            }
-            a
-        }
-        "fig_4_3" | "fig_4_4" | "fig_4_5" | "fig_4_6" => Assessment::new(&[id]).note(
+        _ if SWEEP.figure.is(id) || DIHEDRAL.figure.is(id) => turbulence_section_figure(ctx, entry),
+        _ if [FIG_4_3, FIG_4_4, FIG_4_5, FIG_4_6].iter().any(|f| f.is(id)) => Assessment::new(&[id]).note(
             "The dissertation draws 3-D surfaces over α and β; ours draws each force and moment against α with one line per β.",
         ),
-        "fig_4_7" => {
+        _ if FIG_4_7.is(id) => {
             let mut a = Assessment::new(&[id]);
-            a.notes.extend(axis_notes(ctx, entry, id));
+            a.notes.extend(axis_notes(ctx, entry, FIG_4_7));
             a
         }
         _ => return None,
@@ -124,7 +96,27 @@ const CONFIGURATION: [[(&str, &str); 2]; 2] = [
 ];
 
 fn neutral_point(ctx: &Context, quantity: &str) -> Option<f64> {
-    ctx.cell("ch4_neutral_point", "quantity", quantity, "value")
+    QuantityRow::find(&ctx.rows(&NEUTRAL_POINT), quantity)
+}
+
+/// Eq 4-10 / 4-11: the two mean derivatives of one configuration and its neutral point.
+fn neutral_point_equation(ctx: &Context, id: &str, configuration: usize, x_np: &str) -> Assessment {
+    let key = &CONFIGURATION[configuration];
+    Assessment::new(&[NEUTRAL_POINT.id(), TABLE_4_7.id(), TABLE_4_8.id()]).with(ctx.compare_values(
+        id,
+        &[
+            (
+                "my_alpha_Nm_per_deg",
+                ctx.cell_where(TABLE_4_8, key, "mean_Nm_per_deg"),
+            ),
+            (
+                "lift_alpha_N_per_deg",
+                ctx.cell_where(TABLE_4_7, key, "mean_N_per_deg"),
+            ),
+            (x_np, neutral_point(ctx, x_np)),
+        ],
+        Tolerance::default(),
+    ))
 }
 
 fn nrmsd(ctx: &Context, id: &str, levels: &[(&str, &str)]) -> Assessment {
@@ -157,10 +149,17 @@ fn slopes(ctx: &Context, id: &str, unit: &str) -> Assessment {
     ))
 }
 
-fn table_4_6(ctx: &Context) -> Assessment {
-    let id = "table_4_6";
-    let Some(printed) = ctx.published(id) else {
-        return Assessment::new(&[id]);
+fn table_4_6(ctx: &Context, printed: &PublishedEntry) -> Assessment {
+    let rows: Vec<SlopeRow> = ctx.rows(&TABLE_4_6);
+    let slope = |statistic: &str, beta: Option<&str>| {
+        rows.iter()
+            .find(|r| {
+                r.statistic == statistic
+                    && beta.is_none_or(|b| {
+                        r.beta_deg.is_some_and(|x| b.trim().parse::<f64>() == Ok(x))
+                    })
+            })
+            .map(|r| r.lift_curve_slope_n_per_deg)
     };
     let comparisons = printed
         .rows
@@ -169,26 +168,12 @@ fn table_4_6(ctx: &Context) -> Assessment {
             let label = row.first()?.as_deref()?;
             let text = row.get(1)?.as_deref()?;
             let ours = match label {
-                "Mean" => ctx.cell(
-                    "table_4_6",
-                    "statistic",
-                    "mean",
-                    "lift_curve_slope_N_per_deg",
-                ),
-                "σ" => ctx.cell(
-                    "table_4_6",
-                    "statistic",
-                    "sample_sd",
-                    "lift_curve_slope_N_per_deg",
-                ),
-                beta => ctx.cell_where(
-                    "table_4_6",
-                    &[("statistic", "slope"), ("beta_deg", beta)],
-                    "lift_curve_slope_N_per_deg",
-                ),
+                "Mean" => slope("mean", None),
+                "σ" => slope("sample_sd", None),
+                beta => slope("slope", Some(beta)),
             };
             ctx.compare(
-                id,
+                &printed.id,
                 &format!("{label}: lift_curve_slope_N_per_deg"),
                 text,
                 ours,
@@ -196,14 +181,68 @@ fn table_4_6(ctx: &Context) -> Assessment {
             )
         })
         .collect();
-    Assessment::new(&[id]).with(comparisons)
+    Assessment::new(&[TABLE_4_6.id()]).with(comparisons)
+}
+
+fn table_4_12(ctx: &Context, printed: &PublishedEntry) -> Assessment {
+    let rows: Vec<IntensityRow> = ctx.rows(&TABLE_4_12);
+    let ours = |grid: &str| {
+        rows.iter()
+            .find(|r| r.grid == grid)
+            .map(|r| r.turbulence_intensity_pct)
+    };
+    let labels = [("None", "none"), ("Grid 1", "grid1"), ("Grid 2", "grid2")];
+    let comparisons = labels
+        .iter()
+        .zip(&printed.rows)
+        .filter_map(|((label, grid), row)| {
+            ctx.compare(
+                &printed.id,
+                label,
+                row.get(1)?.as_deref()?,
+                ours(grid),
+                Tolerance::default(),
+            )
+        })
+        .collect();
+    Assessment::new(&[TABLE_4_12.id()])
+        .with(comparisons)
+        .note("The intensities are design levels carried by the data files, not measured by mavpc.")
+}
+
+/// Figs 4-10/4-11: the CL maximum along I and the axis check.
+fn turbulence_section_figure(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    let family = if SWEEP.figure.is(&entry.id) {
+        DynamicFamily::Sweep
+    } else {
+        DynamicFamily::Dihedral
+    };
+    let ids = ids(family);
+    let maximum = QuantityRow::find(&ctx.rows(&ids.turbulence_section), "cl_max_intensity_pct");
+    let mut a = Assessment::new(&[ids.figure.id(), ids.turbulence_section.id()]).note(format!(
+        "The CL maximum lies at I = {} % (the text: \"between 2 % and 3 %\").",
+        maximum.map_or("–".into(), |v| format_significant(v, 4))
+    ));
+    a.notes.extend(axis_notes(ctx, entry, ids.figure));
+    if family == DynamicFamily::Sweep {
+        a = a.note(
+            "At the stated Λ = 30° the CM curve cannot lie on the printed CM axis (−0.45 … 0): the printed natural model gives −0.545 … −0.492 there, and Λ = 0 would fit (−0.44 … −0.39). The figure image is not available to settle how it was drawn; ours is drawn at the stated conditions.",
+        );
+    }
+    a
 }
 
 /// The Sec 4.1.5 percent changes (printed as magnitudes: "a 23 % decrease").
 fn percentages(ctx: &Context) -> Assessment {
     let id = "prose_4_percentages";
     let Some(printed) = ctx.published(id) else {
-        return Assessment::new(&["ch4_percent_changes"]);
+        return Assessment::new(&[PERCENT_CHANGES.id()]);
+    };
+    let rows: Vec<PercentChangeRow> = ctx.rows(&PERCENT_CHANGES);
+    let change = |derivative: &str, change: &str| {
+        rows.iter()
+            .find(|r| r.derivative == derivative && r.change == change)
+            .map(|r| r.percent_change_pct)
     };
     let symbol = |prefix: &str| match prefix {
         "lift_alpha" => "Lα",
@@ -217,7 +256,7 @@ fn percentages(ctx: &Context) -> Assessment {
         .iter()
         .filter_map(|(name, v)| {
             let stem = name.strip_suffix("_pct")?;
-            let (derivative, change) = [
+            let (derivative, kind) = [
                 "sweep_smooth",
                 "sweep_turbulent",
                 "turbulence_unswept",
@@ -225,31 +264,21 @@ fn percentages(ctx: &Context) -> Assessment {
             ]
             .iter()
             .find_map(|c| stem.strip_suffix(&format!("_{c}")).map(|d| (symbol(d), *c)))?;
-            let ours = ctx
-                .cell_where(
-                    "ch4_percent_changes",
-                    &[("derivative", derivative), ("change", change)],
-                    "percent_change_pct",
-                )
-                .map(f64::abs);
+            let ours = change(derivative, kind).map(f64::abs);
             ctx.compare(id, name, &v.printed, ours, Tolerance::default())
         })
         .collect();
-    let sweep_vs_turbulence = ["Lα", "MYα", "Yβ", "MXβ", "MZβ"]
+    let sweep_vs_turbulence = DERIVATIVES
         .iter()
         .filter_map(|d| {
-            let get = |c: &str| {
-                ctx.cell_where(
-                    "ch4_percent_changes",
-                    &[("derivative", d), ("change", c)],
-                    "percent_change_pct",
-                )
-            };
-            let (t, s) = (get("turbulence_unswept")?.abs(), get("sweep_smooth")?.abs());
+            let (t, s) = (
+                change(d, "turbulence_unswept")?.abs(),
+                change(d, "sweep_smooth")?.abs(),
+            );
             (t <= s).then(|| format!("{d} (turbulence {t:.1} % vs sweep {s:.1} %)"))
         })
         .collect::<Vec<_>>();
-    let mut a = Assessment::new(&["ch4_percent_changes"])
+    let mut a = Assessment::new(&[PERCENT_CHANGES.id()])
         .with(comparisons)
         .note("Percent changes of the magnitudes of the mean derivatives, computed from our Tables 4-7…4-11.");
     if !sweep_vs_turbulence.is_empty() {
@@ -263,20 +292,20 @@ fn percentages(ctx: &Context) -> Assessment {
 
 /// "The vast majority of NRMSD values are below 5 %".
 fn nrmsd_claim(ctx: &Context) -> Assessment {
-    let sum = |column: &str| -> f64 {
-        ["Lα", "MYα", "Yβ", "MXβ", "MZβ"]
-            .iter()
-            .filter_map(|d| ctx.cell("ch4_nrmsd_summary", "derivative", d, column))
-            .sum()
-    };
-    let (below, all) = (sum("below_5_pct"), sum("subsets"));
-    let my = ctx
-        .cell("ch4_nrmsd_summary", "derivative", "MYα", "below_5_pct")
-        .unwrap_or(f64::NAN);
-    Assessment::new(&["ch4_nrmsd_summary"])
+    let rows: Vec<NrmsdSummaryRow> = ctx.rows(&NRMSD_SUMMARY);
+    let of_derivatives = rows
+        .iter()
+        .filter(|r| DERIVATIVES.contains(&r.derivative.as_str()));
+    let below: usize = of_derivatives.clone().map(|r| r.below_5_pct).sum();
+    let all: usize = of_derivatives.map(|r| r.subsets).sum();
+    let my = rows
+        .iter()
+        .find(|r| r.derivative == "MYα")
+        .map_or(f64::NAN, |r| r.below_5_pct as f64);
+    Assessment::new(&[NRMSD_SUMMARY.id()])
         .note(format!(
             "Claim: \"the vast majority of values are below 5 %\". Our NRMSD tables: {below} of {all} values ({:.0} %) are below 5 %, and {my} of the 16 MYα values.",
-            100.0 * below / all
+            100.0 * below as f64 / all as f64
         ))
         .note("The claim is not supported as stated: two thirds are below 5 %, and none of the MYα subsets.")
 }

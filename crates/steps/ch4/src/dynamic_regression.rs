@@ -8,10 +8,13 @@ use mavpc_aero::tunnel::{
     fit_dynamic_models, turbulence_response_curves, DynamicFactor, DynamicFamily, DynamicModel,
     DynamicRun, SectionConditions, TurbulenceGrid, TurbulenceResponseCurves,
 };
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_engine::{
+    FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
+};
 use mavpc_numerics::regression::{EliminationOptions, ForcedTerms, TermDecision};
 use mavpc_render::figures::{Figure, Legend, Panel, Series, SeriesKind};
-use mavpc_render::tables::{Cell, Precision, Table};
+use mavpc_render::tables::{Precision, QuantityRow, Table};
+use serde::{Deserialize, Serialize};
 
 mavpc_engine::step_params! {
     /// Parameters of `dynamic_regression`.
@@ -60,12 +63,103 @@ pub struct FittedFamily {
     pub models: Vec<DynamicModel>,
 }
 
-/// Published ids per family: natural table, coded table, figure.
-fn ids(family: DynamicFamily) -> (&'static str, &'static str, &'static str) {
+/// The artifacts of one family's fit.
+pub struct FamilyIds {
+    /// Tables 4-13 / 4-15: coefficients in natural units.
+    pub natural: TableId<CoefficientRow>,
+    /// Tables 4-14 / 4-16: coefficients in coded units.
+    pub coded: TableId<CoefficientRow>,
+    pub term_significance: TableId<TermSignificanceRow>,
+    pub fit_summary: TableId<FitSummaryRow>,
+    /// The CL maximum and CM line along I at the figure's conditions.
+    pub turbulence_section: TableId<QuantityRow>,
+    /// Figs 4-10 / 4-11.
+    pub figure: FigureId,
+}
+
+/// The sweep family (Tables 4-13/4-14, Fig 4-10).
+pub const SWEEP: FamilyIds = FamilyIds {
+    natural: TableId::new("table_4_13"),
+    coded: TableId::new("table_4_14"),
+    term_significance: TableId::new("ch4_sweep_term_significance"),
+    fit_summary: TableId::new("ch4_sweep_fit_summary"),
+    turbulence_section: TableId::new("ch4_sweep_turbulence_section"),
+    figure: FigureId::new("fig_4_10"),
+};
+
+/// The dihedral family (Tables 4-15/4-16, Fig 4-11).
+pub const DIHEDRAL: FamilyIds = FamilyIds {
+    natural: TableId::new("table_4_15"),
+    coded: TableId::new("table_4_16"),
+    term_significance: TableId::new("ch4_dihedral_term_significance"),
+    fit_summary: TableId::new("ch4_dihedral_fit_summary"),
+    turbulence_section: TableId::new("ch4_dihedral_turbulence_section"),
+    figure: FigureId::new("fig_4_11"),
+};
+
+/// Table 4-12: the turbulence grids and their intensities.
+pub const TABLE_4_12: TableId<IntensityRow> = TableId::new("table_4_12");
+/// The fitted models, for the Chapter 6 scaling.
+pub const MODEL: ValueId<FittedFamily> = ValueId::new("model");
+
+/// The published ids of `family`.
+pub fn ids(family: DynamicFamily) -> &'static FamilyIds {
     match family {
-        DynamicFamily::Sweep => ("table_4_13", "table_4_14", "fig_4_10"),
-        DynamicFamily::Dihedral => ("table_4_15", "table_4_16", "fig_4_11"),
+        DynamicFamily::Sweep => &SWEEP,
+        DynamicFamily::Dihedral => &DIHEDRAL,
     }
+}
+
+/// One term of Tables 4-13…4-16 (0 where the elimination removed it).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CoefficientRow {
+    /// The term key (`a`, `a*I`, `I^2`, …).
+    pub term: String,
+    pub description: String,
+    #[serde(rename = "CL")]
+    pub cl: f64,
+    #[serde(rename = "CD")]
+    pub cd: f64,
+    #[serde(rename = "CM")]
+    pub cm: f64,
+}
+
+/// One full-model term of one response: the elimination's decision and its t-tests.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TermSignificanceRow {
+    pub response: String,
+    pub term: String,
+    pub description: String,
+    /// `forced`, `retained` or `dropped`.
+    pub decision: String,
+    pub elimination_step: Option<usize>,
+    pub full_estimate_coded: f64,
+    pub full_standard_error_coded: f64,
+    pub full_p_value: f64,
+    pub decision_estimate_coded: f64,
+    pub decision_p_value: f64,
+    pub natural_estimate: Option<f64>,
+}
+
+/// The fit statistics of one response.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FitSummaryRow {
+    pub response: String,
+    pub observations: usize,
+    pub terms: usize,
+    pub residual_dof: usize,
+    pub residual_sd: f64,
+    pub r_squared: f64,
+    pub adjusted_r_squared: f64,
+    pub full_model_r_squared: f64,
+}
+
+/// One turbulence grid of Table 4-12.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct IntensityRow {
+    pub grid: String,
+    pub turbulence_intensity_pct: f64,
+    pub runs: usize,
 }
 
 impl Step for DynamicRegression {
@@ -84,37 +178,23 @@ impl Step for DynamicRegression {
     }
 
     fn outputs(p: &DynamicRegressionParams) -> Vec<OutputSpec> {
-        let (natural, coded, figure) = ids(p.family);
+        let ids = ids(p.family);
         let f = p.family.name();
         let mut out = vec![
-            OutputSpec::internal(
-                "model",
-                "the fitted CL, CD and CM models (coded and natural, with statistics)",
-            ),
-            OutputSpec::table(natural, format!("{f} model, natural units")),
-            OutputSpec::table(coded, format!("{f} model, coded units")),
-            OutputSpec::table(
-                &format!("ch4_{f}_term_significance"),
-                "every full-model term: kept or dropped, and why",
-            ),
-            OutputSpec::table(
-                &format!("ch4_{f}_fit_summary"),
-                "observations, terms, residual sd, R² and adjusted R² per response",
-            ),
-            OutputSpec::table(
-                &format!("ch4_{f}_turbulence_section"),
-                "the CL maximum and CM slope along I at the figure's conditions",
-            ),
-            OutputSpec::figure(
-                figure,
-                "CL and CM against turbulence intensity at the stated conditions",
-            ),
+            MODEL.output("the fitted CL, CD and CM models (coded and natural, with statistics)"),
+            ids.natural.output(format!("{f} model, natural units")),
+            ids.coded.output(format!("{f} model, coded units")),
+            ids.term_significance
+                .output("every full-model term: kept or dropped, and why"),
+            ids.fit_summary
+                .output("observations, terms, residual sd, R² and adjusted R² per response"),
+            ids.turbulence_section
+                .output("the CL maximum and CM slope along I at the figure's conditions"),
+            ids.figure
+                .output("CL and CM against turbulence intensity at the stated conditions"),
         ];
         if p.intensity_table {
-            out.push(OutputSpec::table(
-                "table_4_12",
-                "turbulence grids and the intensities tested",
-            ));
+            out.push(TABLE_4_12.output("turbulence grids and the intensities tested"));
         }
         out
     }
@@ -145,31 +225,30 @@ impl Step for DynamicRegression {
         let conditions = section_conditions(p);
         let curves = turbulence_response_curves(&models[0], &models[2], &conditions)?;
 
-        let (natural_id, coded_id, figure_id) = ids(p.family);
-        let f = p.family.name();
+        let ids = ids(p.family);
         let mut out = Outputs::new();
         out.value(
-            "model",
+            MODEL,
             &FittedFamily {
                 family: p.family,
                 data_note: note.clone(),
                 models: models.clone(),
             },
         )?;
-        out.table(natural_id, coefficient_table(&models, false, &note));
-        out.table(coded_id, coefficient_table(&models, true, &note));
+        out.table(ids.natural, coefficient_table(&models, false, &note));
+        out.table(ids.coded, coefficient_table(&models, true, &note));
         out.table(
-            &format!("ch4_{f}_term_significance"),
+            ids.term_significance,
             significance_table(&models, p.alpha_out, &note),
         );
-        out.table(&format!("ch4_{f}_fit_summary"), fit_summary(&models, &note));
+        out.table(ids.fit_summary, fit_summary(&models, &note));
         out.table(
-            &format!("ch4_{f}_turbulence_section"),
-            section_table(&curves, &note),
+            ids.turbulence_section,
+            section_table(&curves, p.family, &note),
         );
-        out.figure(figure_id, section_figure(&curves, p, &note)?);
+        out.figure(ids.figure, section_figure(&curves, p, &note)?);
         if p.intensity_table {
-            out.table("table_4_12", intensity_table(&runs, &note));
+            out.table(TABLE_4_12, intensity_table(&runs, &note));
         }
         Ok(out)
     }
@@ -237,7 +316,27 @@ fn retained_union(models: &[DynamicModel]) -> Vec<String> {
 /// Tables 4-13…4-16: one row per retained term, 0 where a response dropped it.
 fn coefficient_table(models: &[DynamicModel], coded: bool, note: &str) -> Table {
     let family = models[0].family;
-    let mut t = Table::new(
+    let coefficient = |m: &DynamicModel, key: &str| {
+        if coded {
+            m.fit.coded_coefficient(key)
+        } else {
+            m.fit.natural_coefficient(key)
+        }
+        .unwrap_or(0.0)
+    };
+    let rows: Vec<CoefficientRow> = retained_union(models)
+        .into_iter()
+        .map(|key| CoefficientRow {
+            description: term_label(&key),
+            cl: coefficient(&models[0], &key),
+            cd: coefficient(&models[1], &key),
+            cm: coefficient(&models[2], &key),
+            term: key,
+        })
+        .collect();
+    let ids = ids(family);
+    let id = if coded { ids.coded } else { ids.natural };
+    id.table(
         format!(
             "{} {} model: coefficients of CL, CD and CM{}",
             if coded { "Coded" } else { "Natural" },
@@ -248,142 +347,115 @@ fn coefficient_table(models: &[DynamicModel], coded: bool, note: &str) -> Table 
                 " in natural units (deg, deg/s, %)"
             }
         ),
-        &["term", "description", "CL", "CD", "CM"],
+        &rows,
     )
     .with_all_precision(Precision::Significant(3))
     .note(note)
-    .note("0: term removed by backward elimination for that response.");
-    for key in retained_union(models) {
-        let mut row: Vec<Cell> = vec![key.as_str().into(), term_label(&key).into()];
-        for m in models {
-            let v = if coded {
-                m.fit.coded_coefficient(&key)
-            } else {
-                m.fit.natural_coefficient(&key)
-            };
-            row.push(v.unwrap_or(0.0).into());
-        }
-        t.push(row);
-    }
-    t
+    .note("0: term removed by backward elimination for that response.")
 }
 
 /// Every full-model term of every response: decision, step, statistics.
 fn significance_table(models: &[DynamicModel], alpha_out: f64, note: &str) -> Table {
-    let mut t = Table::new(
-        format!(
-            "Backward elimination of the {} models (α_out = {alpha_out}): full-model and at-decision t-tests in coded units",
-            models[0].family.name()
-        ),
-        &[
-            "response",
-            "term",
-            "description",
-            "decision",
-            "elimination_step",
-            "full_estimate_coded",
-            "full_standard_error_coded",
-            "full_p_value",
-            "decision_estimate_coded",
-            "decision_p_value",
-            "natural_estimate",
-        ],
-    )
-    .with_all_precision(Precision::Significant(3))
-    .with_precision("elimination_step", Precision::Plain)
-    .note(note);
-    for m in models {
-        for s in &m.fit.significance {
-            t.push(vec![
-                m.coefficient.symbol().into(),
-                s.term.as_str().into(),
-                term_label(&s.term).into(),
-                match s.decision {
+    let rows: Vec<TermSignificanceRow> = models
+        .iter()
+        .flat_map(|m| {
+            m.fit.significance.iter().map(|s| TermSignificanceRow {
+                response: m.coefficient.symbol().to_owned(),
+                term: s.term.clone(),
+                description: term_label(&s.term),
+                decision: match s.decision {
                     TermDecision::Forced => "forced",
                     TermDecision::Retained => "retained",
                     TermDecision::Dropped => "dropped",
                 }
-                .into(),
-                s.elimination_step.into(),
-                s.full_model.estimate.into(),
-                s.full_model.standard_error.into(),
-                s.full_model.p_value.into(),
-                s.at_decision.estimate.into(),
-                s.at_decision.p_value.into(),
-                s.natural_estimate.into(),
-            ]);
-        }
-    }
-    t
+                .to_owned(),
+                elimination_step: s.elimination_step,
+                full_estimate_coded: s.full_model.estimate,
+                full_standard_error_coded: s.full_model.standard_error,
+                full_p_value: s.full_model.p_value,
+                decision_estimate_coded: s.at_decision.estimate,
+                decision_p_value: s.at_decision.p_value,
+                natural_estimate: s.natural_estimate,
+            })
+        })
+        .collect();
+    ids(models[0].family)
+        .term_significance
+        .table(
+            format!(
+                "Backward elimination of the {} models (α_out = {alpha_out}): full-model and at-decision t-tests in coded units",
+                models[0].family.name()
+            ),
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(3))
+        .with_precision("elimination_step", Precision::Plain)
+        .note(note)
 }
 
 fn fit_summary(models: &[DynamicModel], note: &str) -> Table {
-    let mut t = Table::new(
-        format!("Fit statistics of the {} models", models[0].family.name()),
-        &[
-            "response",
-            "observations",
-            "terms",
-            "residual_dof",
-            "residual_sd",
-            "r_squared",
-            "adjusted_r_squared",
-            "full_model_r_squared",
-        ],
-    )
-    .with_all_precision(Precision::Significant(6))
-    .with_precision("observations", Precision::Plain)
-    .with_precision("terms", Precision::Plain)
-    .with_precision("residual_dof", Precision::Plain)
-    .note(note);
-    for m in models {
-        let f = &m.fit;
-        t.push(vec![
-            m.coefficient.symbol().into(),
-            f.observations.into(),
-            f.terms.len().into(),
-            f.residual_dof.into(),
-            f.residual_sd.into(),
-            f.r_squared.into(),
-            f.adjusted_r_squared.into(),
-            f.full_model_r_squared.into(),
-        ]);
-    }
-    t
+    let rows: Vec<FitSummaryRow> = models
+        .iter()
+        .map(|m| FitSummaryRow {
+            response: m.coefficient.symbol().to_owned(),
+            observations: m.fit.observations,
+            terms: m.fit.terms.len(),
+            residual_dof: m.fit.residual_dof,
+            residual_sd: m.fit.residual_sd,
+            r_squared: m.fit.r_squared,
+            adjusted_r_squared: m.fit.adjusted_r_squared,
+            full_model_r_squared: m.fit.full_model_r_squared,
+        })
+        .collect();
+    ids(models[0].family)
+        .fit_summary
+        .table(
+            format!("Fit statistics of the {} models", models[0].family.name()),
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(6))
+        .with_precision("observations", Precision::Plain)
+        .with_precision("terms", Precision::Plain)
+        .with_precision("residual_dof", Precision::Plain)
+        .note(note)
 }
 
-fn section_table(curves: &TurbulenceResponseCurves, note: &str) -> Table {
-    let mut t = Table::new(
-        "CL and CM along turbulence intensity at the figure's conditions: CL maximum, CM line",
-        &["quantity", "value"],
-    )
-    .with_precision("value", Precision::Significant(5))
-    .note(note);
+fn section_table(curves: &TurbulenceResponseCurves, family: DynamicFamily, note: &str) -> Table {
     let cm = &curves.pitching_moment.polynomial;
-    let rows: Vec<(&str, Option<f64>)> = vec![
-        (
+    let rows: Vec<QuantityRow> = [
+        QuantityRow::new(
             "cl_max_intensity_pct",
             curves.lift.maximum.map(|m| m.intensity_pct),
         ),
-        ("cl_max", curves.lift.maximum.map(|m| m.value)),
-        (
+        QuantityRow::new("cl_max", curves.lift.maximum.map(|m| m.value)),
+        QuantityRow::new(
             "cl_at_zero_intensity",
             curves.lift.polynomial.first().copied(),
         ),
-        ("cm_at_zero_intensity", cm.first().copied()),
-        ("cm_slope_per_pct", cm.get(1).copied()),
-        (
+        QuantityRow::new("cm_at_zero_intensity", cm.first().copied()),
+        QuantityRow::new("cm_slope_per_pct", cm.get(1).copied()),
+        QuantityRow::new(
             "cm_at_max_intensity",
             curves.pitching_moment.values.last().copied(),
         ),
-    ];
-    for (q, v) in rows {
-        t.push(vec![q.into(), v.into()]);
-    }
-    for (k, v) in &curves.conditions.fixed {
-        t.push(vec![format!("condition_{k}").into(), (*v).into()]);
-    }
-    t
+    ]
+    .into_iter()
+    .chain(
+        curves
+            .conditions
+            .fixed
+            .iter()
+            .map(|(k, v)| QuantityRow::new(format!("condition_{k}"), *v)),
+    )
+    .collect();
+    ids(family)
+        .turbulence_section
+        .table(
+            "CL and CM along turbulence intensity at the figure's conditions: CL maximum, CM line",
+            &rows,
+        )
+        .with_precision("value", Precision::Significant(5))
+        .note(note)
 }
 
 /// An axis range parameter: empty for automatic, else exactly two values.
@@ -462,24 +534,22 @@ fn section_figure(
 
 /// Table 4-12: the grids and the intensities measured with them.
 fn intensity_table(runs: &[DynamicRun], note: &str) -> Table {
-    let mut t = Table::new(
-        "Experimental turbulence intensities tested",
-        &["grid", "turbulence_intensity_pct", "runs"],
-    )
-    .note(note);
-    for grid in [
+    let rows: Vec<IntensityRow> = [
         TurbulenceGrid::None,
         TurbulenceGrid::Grid1,
         TurbulenceGrid::Grid2,
-    ] {
+    ]
+    .into_iter()
+    .filter_map(|grid| {
         let at: Vec<&DynamicRun> = runs.iter().filter(|r| r.grid == grid).collect();
-        if let Some(first) = at.first() {
-            t.push(vec![
-                grid.name().into(),
-                first.turbulence_intensity_pct.into(),
-                at.len().into(),
-            ]);
-        }
-    }
-    t
+        at.first().map(|first| IntensityRow {
+            grid: grid.name().to_owned(),
+            turbulence_intensity_pct: first.turbulence_intensity_pct,
+            runs: at.len(),
+        })
+    })
+    .collect();
+    TABLE_4_12
+        .table("Experimental turbulence intensities tested", &rows)
+        .note(note)
 }

@@ -6,7 +6,7 @@
 
 mod assess;
 pub mod dynamic_regression;
-mod static_tunnel;
+pub mod static_tunnel;
 pub mod tunnel_data;
 
 pub use assess::assess;

@@ -7,9 +7,12 @@ use mavpc_aero::tunnel::{
     analyse_static, neutral_point_shift, FlightAngle, LoadChannel, StaticAnalysis,
     StaticConfiguration, StaticDerivative, StaticRun, WingGeometry,
 };
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_engine::{
+    FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
+};
 use mavpc_render::figures::{Figure, Legend, Marker, Panel, Series};
-use mavpc_render::tables::{Cell, Precision, Table};
+use mavpc_render::tables::{Cell, Precision, QuantityRow, Table};
+use serde::{Deserialize, Serialize};
 
 mavpc_engine::step_params! {
     /// Parameters of `static_tunnel`.
@@ -31,42 +34,98 @@ mavpc_engine::step_params! {
 /// The static-test analysis step.
 pub struct StaticTunnel;
 
-/// The tables of the five derivatives, in Table 4-1…4-5 and 4-7…4-11 order.
-const DERIVATIVES: [(StaticDerivative, &str, &str, &str); 5] = [
-    (StaticDerivative::LiftAlpha, "table_4_1", "table_4_7", "N"),
+/// Tables 4-1…4-5: NRMSD per subset (columns per held angle, from the data).
+pub const TABLE_4_1: TableId = TableId::new("table_4_1");
+pub const TABLE_4_2: TableId = TableId::new("table_4_2");
+pub const TABLE_4_3: TableId = TableId::new("table_4_3");
+pub const TABLE_4_4: TableId = TableId::new("table_4_4");
+pub const TABLE_4_5: TableId = TableId::new("table_4_5");
+/// Table 4-6: the Lα slopes of the reference configuration.
+pub const TABLE_4_6: TableId<SlopeRow> = TableId::new("table_4_6");
+/// Tables 4-7…4-11: mean and sd per configuration (column names carry the unit).
+pub const TABLE_4_7: TableId = TableId::new("table_4_7");
+pub const TABLE_4_8: TableId = TableId::new("table_4_8");
+pub const TABLE_4_9: TableId = TableId::new("table_4_9");
+pub const TABLE_4_10: TableId = TableId::new("table_4_10");
+pub const TABLE_4_11: TableId = TableId::new("table_4_11");
+/// Eq 4-9…4-14: neutral points and the MAC shift.
+pub const NEUTRAL_POINT: TableId<QuantityRow> = TableId::new("ch4_neutral_point");
+/// Sec 4.1.5: percent changes of the mean derivatives.
+pub const PERCENT_CHANGES: TableId<PercentChangeRow> = TableId::new("ch4_percent_changes");
+/// Sec 4.1.3: the NRMSD claims per derivative.
+pub const NRMSD_SUMMARY: TableId<NrmsdSummaryRow> = TableId::new("ch4_nrmsd_summary");
+/// Figs 4-3…4-6: forces and moments per configuration.
+pub const FIG_4_3: FigureId = FigureId::new("fig_4_3");
+pub const FIG_4_4: FigureId = FigureId::new("fig_4_4");
+pub const FIG_4_5: FigureId = FigureId::new("fig_4_5");
+pub const FIG_4_6: FigureId = FigureId::new("fig_4_6");
+/// Fig 4-7: lift curves with their regression lines.
+pub const FIG_4_7: FigureId = FigureId::new("fig_4_7");
+/// Every subset line and derivative summary, for downstream use.
+pub const ANALYSIS: ValueId<StaticAnalysis> = ValueId::new("analysis");
+
+/// The tables of the five derivatives, in Table 4-1…4-5 and 4-7…4-11 order,
+/// with the unit of their slopes.
+const DERIVATIVES: [(StaticDerivative, TableId, TableId, &str); 5] = [
+    (StaticDerivative::LiftAlpha, TABLE_4_1, TABLE_4_7, "N"),
     (
         StaticDerivative::PitchMomentAlpha,
-        "table_4_2",
-        "table_4_8",
+        TABLE_4_2,
+        TABLE_4_8,
         "Nm",
     ),
-    (
-        StaticDerivative::SideforceBeta,
-        "table_4_3",
-        "table_4_9",
-        "N",
-    ),
+    (StaticDerivative::SideforceBeta, TABLE_4_3, TABLE_4_9, "N"),
     (
         StaticDerivative::RollMomentBeta,
-        "table_4_4",
-        "table_4_10",
+        TABLE_4_4,
+        TABLE_4_10,
         "Nm",
     ),
-    (
-        StaticDerivative::YawMomentBeta,
-        "table_4_5",
-        "table_4_11",
-        "Nm",
-    ),
+    (StaticDerivative::YawMomentBeta, TABLE_4_5, TABLE_4_11, "Nm"),
 ];
 
 /// Figures 4-3…4-6 in order: (sweep index, turbulence index).
-const CONFIGURATION_FIGURES: [(&str, usize, usize); 4] = [
-    ("fig_4_3", 0, 0),
-    ("fig_4_4", 0, 1),
-    ("fig_4_5", 1, 0),
-    ("fig_4_6", 1, 1),
+const CONFIGURATION_FIGURES: [(FigureId, usize, usize); 4] = [
+    (FIG_4_3, 0, 0),
+    (FIG_4_4, 0, 1),
+    (FIG_4_5, 1, 0),
+    (FIG_4_6, 1, 1),
 ];
+
+/// A row of Table 4-6: one subset's slope, or the mean or sample sd of them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SlopeRow {
+    /// `slope`, `mean` or `sample_sd`.
+    pub statistic: String,
+    pub beta_deg: Option<f64>,
+    #[serde(rename = "lift_curve_slope_N_per_deg")]
+    pub lift_curve_slope_n_per_deg: f64,
+}
+
+/// A percent change of Sec 4.1.5 between two configurations.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PercentChangeRow {
+    /// The derivative's symbol (`Lα`, `MYα`, …).
+    pub derivative: String,
+    /// `sweep_smooth`, `sweep_turbulent`, `turbulence_unswept` or `turbulence_swept`.
+    pub change: String,
+    pub from_sweep_le_deg: f64,
+    pub from_turbulence_intensity_pct: f64,
+    pub to_sweep_le_deg: f64,
+    pub to_turbulence_intensity_pct: f64,
+    pub percent_change_pct: f64,
+}
+
+/// The NRMSD values of one derivative: how many, how many below 5 %, means, maximum.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NrmsdSummaryRow {
+    pub derivative: String,
+    pub subsets: usize,
+    pub below_5_pct: usize,
+    pub mean_smooth_pct: f64,
+    pub mean_turbulent_pct: f64,
+    pub max_pct: f64,
+}
 
 impl Step for StaticTunnel {
     type Params = StaticTunnelParams;
@@ -87,45 +146,34 @@ impl Step for StaticTunnel {
         let mut out: Vec<OutputSpec> = DERIVATIVES
             .iter()
             .map(|(d, nrmsd, _, _)| {
-                OutputSpec::table(
-                    nrmsd,
-                    format!("NRMSD of every {} subset (Eq 4-1)", d.symbol()),
-                )
+                nrmsd.output(format!("NRMSD of every {} subset (Eq 4-1)", d.symbol()))
             })
             .collect();
-        out.push(OutputSpec::table(
-            "table_4_6",
-            "Lα slopes per β and their mean and sample sd (unswept, smooth)",
-        ));
+        out.push(
+            TABLE_4_6.output("Lα slopes per β and their mean and sample sd (unswept, smooth)"),
+        );
         out.extend(DERIVATIVES.iter().map(|(d, _, stats, _)| {
-            OutputSpec::table(
-                stats,
-                format!("mean and sample sd of {} per configuration", d.symbol()),
-            )
+            stats.output(format!(
+                "mean and sample sd of {} per configuration",
+                d.symbol()
+            ))
         }));
-        out.push(OutputSpec::table(
-            "ch4_neutral_point",
-            "neutral points, their shift and the MAC shift (Eq 4-9…4-14)",
-        ));
-        out.push(OutputSpec::table(
-            "ch4_percent_changes",
-            "percent changes of the mean derivatives quoted in Sec 4.1.5",
-        ));
-        out.push(OutputSpec::table(
-            "ch4_nrmsd_summary",
-            "NRMSD below 5 %, means and maxima per table (Sec 4.1.3 prose)",
-        ));
-        out.extend(CONFIGURATION_FIGURES.iter().map(|(id, _, _)| {
-            OutputSpec::figure(id, "forces and moments against α per β, one configuration")
-        }));
-        out.push(OutputSpec::figure(
-            "fig_4_7",
-            "lift curves per β with their regression lines",
-        ));
-        out.push(OutputSpec::internal(
-            "analysis",
-            "every subset line and derivative summary",
-        ));
+        out.push(
+            NEUTRAL_POINT.output("neutral points, their shift and the MAC shift (Eq 4-9…4-14)"),
+        );
+        out.push(
+            PERCENT_CHANGES.output("percent changes of the mean derivatives quoted in Sec 4.1.5"),
+        );
+        out.push(
+            NRMSD_SUMMARY.output("NRMSD below 5 %, means and maxima per table (Sec 4.1.3 prose)"),
+        );
+        out.extend(
+            CONFIGURATION_FIGURES.iter().map(|(id, _, _)| {
+                id.output("forces and moments against α per β, one configuration")
+            }),
+        );
+        out.push(FIG_4_7.output("lift curves per β with their regression lines"));
+        out.push(ANALYSIS.output("every subset line and derivative summary"));
         out
     }
 
@@ -158,7 +206,7 @@ impl Step for StaticTunnel {
             sweep_le_deg: sweeps[0],
             turbulence_intensity_pct: intensities[0],
         };
-        out.table("table_4_6", slope_table(&analysis, reference, &note)?);
+        out.table(TABLE_4_6, slope_table(&analysis, reference, &note)?);
         let geometry = WingGeometry {
             span_m: p.span_m,
             area_m2: p.area_m2,
@@ -166,17 +214,14 @@ impl Step for StaticTunnel {
             tip_chord_m: p.tip_chord_m,
         };
         out.table(
-            "ch4_neutral_point",
+            NEUTRAL_POINT,
             neutral_point_table(&analysis, &sweeps, &intensities, &geometry, &note)?,
         );
         out.table(
-            "ch4_percent_changes",
+            PERCENT_CHANGES,
             percent_table(&analysis, &sweeps, &intensities, &note)?,
         );
-        out.table(
-            "ch4_nrmsd_summary",
-            nrmsd_summary(&analysis, &intensities, &note),
-        );
+        out.table(NRMSD_SUMMARY, nrmsd_summary(&analysis, &intensities, &note));
         for (id, s, i) in CONFIGURATION_FIGURES {
             if let (Some(&sweep), Some(&intensity)) = (sweeps.get(s), intensities.get(i)) {
                 out.figure(id, configuration_figure(&runs, sweep, intensity, &note));
@@ -188,10 +233,10 @@ impl Step for StaticTunnel {
             }
         }
         out.figure(
-            "fig_4_7",
+            FIG_4_7,
             lift_curve_figure(&analysis, &runs, reference, &note)?,
         );
-        out.value("analysis", &analysis)?;
+        out.value(ANALYSIS, &analysis)?;
         Ok(out)
     }
 }
@@ -320,29 +365,30 @@ fn slope_table(
     note: &str,
 ) -> anyhow::Result<Table> {
     let s = analysis.summary(reference, StaticDerivative::LiftAlpha)?;
-    let mut t = Table::new(
-        format!(
-            "Lift-curve slope per sideslip angle, mean and sample sd (Λ = {} deg, I = {} %)",
-            reference.sweep_le_deg, reference.turbulence_intensity_pct
-        ),
-        &["statistic", "beta_deg", "lift_curve_slope_N_per_deg"],
-    )
-    .with_precision("lift_curve_slope_N_per_deg", Precision::Decimals(4))
-    .note(note);
-    for line in &s.subsets {
-        t.push(vec![
-            "slope".into(),
-            line.held_angle_deg.into(),
-            line.slope.into(),
-        ]);
-    }
-    t.push(vec!["mean".into(), Cell::Missing, s.mean_slope.into()]);
-    t.push(vec![
-        "sample_sd".into(),
-        Cell::Missing,
-        s.sample_sd_slope.into(),
-    ]);
-    Ok(t)
+    let row = |statistic: &str, beta_deg: Option<f64>, slope: f64| SlopeRow {
+        statistic: statistic.to_owned(),
+        beta_deg,
+        lift_curve_slope_n_per_deg: slope,
+    };
+    let rows: Vec<SlopeRow> = s
+        .subsets
+        .iter()
+        .map(|line| row("slope", Some(line.held_angle_deg), line.slope))
+        .chain([
+            row("mean", None, s.mean_slope),
+            row("sample_sd", None, s.sample_sd_slope),
+        ])
+        .collect();
+    Ok(TABLE_4_6
+        .table(
+            format!(
+                "Lift-curve slope per sideslip angle, mean and sample sd (Λ = {} deg, I = {} %)",
+                reference.sweep_le_deg, reference.turbulence_intensity_pct
+            ),
+            &rows,
+        )
+        .with_precision("lift_curve_slope_N_per_deg", Precision::Decimals(4))
+        .note(note))
 }
 
 /// Eq 4-9…4-14 for smooth flow (the lowest intensity), unswept against swept.
@@ -363,25 +409,23 @@ fn neutral_point_table(
         at(*sweeps.last().expect("a sweep")),
         geometry,
     )?;
-    let mut t = Table::new(
-        "Neutral points from the static derivatives and the shift of the mean aerodynamic chord (Eq 4-9…4-14)",
-        &["quantity", "value"],
-    )
-    .with_precision("value", Precision::Significant(4))
-    .note(note)
-    .note("x_np = −MYα/Lα (Eq 4-9), measured aft of the balance reference; x_mac uses sin Λ as Eq 4-14 does, tan Λ for comparison.");
-    for (q, v) in [
-        ("x_np_unswept_m", np.x_np_unswept_m),
-        ("x_np_swept_m", np.x_np_swept_m),
-        ("delta_x_np_m", np.delta_x_np_m),
-        ("x_mac_shift_sine_m", np.x_mac_shift_m),
-        ("x_mac_shift_tangent_m", np.x_mac_shift_tangent_m),
-        ("aspect_ratio", np.aspect_ratio),
-        ("mean_aerodynamic_chord_m", np.mean_aerodynamic_chord_m),
-    ] {
-        t.push(vec![q.into(), v.into()]);
-    }
-    Ok(t)
+    let rows = [
+        QuantityRow::new("x_np_unswept_m", np.x_np_unswept_m),
+        QuantityRow::new("x_np_swept_m", np.x_np_swept_m),
+        QuantityRow::new("delta_x_np_m", np.delta_x_np_m),
+        QuantityRow::new("x_mac_shift_sine_m", np.x_mac_shift_m),
+        QuantityRow::new("x_mac_shift_tangent_m", np.x_mac_shift_tangent_m),
+        QuantityRow::new("aspect_ratio", np.aspect_ratio),
+        QuantityRow::new("mean_aerodynamic_chord_m", np.mean_aerodynamic_chord_m),
+    ];
+    Ok(NEUTRAL_POINT
+        .table(
+            "Neutral points from the static derivatives and the shift of the mean aerodynamic chord (Eq 4-9…4-14)",
+            &rows,
+        )
+        .with_precision("value", Precision::Significant(4))
+        .note(note)
+        .note("x_np = −MYα/Lα (Eq 4-9), measured aft of the balance reference; x_mac uses sin Λ as Eq 4-14 does, tan Λ for comparison."))
 }
 
 /// The percent changes of Sec 4.1.5: sweep at each turbulence level, turbulence
@@ -392,12 +436,6 @@ fn percent_table(
     intensities: &[f64],
     note: &str,
 ) -> anyhow::Result<Table> {
-    let mut t = Table::new(
-        "Percent change of the magnitude of the mean derivatives, 100·(|m₁| − |m₀|)/|m₀| (Sec 4.1.5)",
-        &["derivative", "change", "from_sweep_le_deg", "from_turbulence_intensity_pct", "to_sweep_le_deg", "to_turbulence_intensity_pct", "percent_change_pct"],
-    )
-    .with_precision("percent_change_pct", Precision::Decimals(2))
-    .note(note);
     let c = |s: f64, i: f64| StaticConfiguration {
         sweep_le_deg: s,
         turbulence_intensity_pct: i,
@@ -408,6 +446,7 @@ fn percent_table(
         intensities[0],
         *intensities.last().expect("intensity"),
     );
+    let mut rows = Vec::new();
     for (derivative, _, _, _) in DERIVATIVES {
         for (change, from, to) in [
             ("sweep_smooth", c(s0, i0), c(s1, i0)),
@@ -415,38 +454,30 @@ fn percent_table(
             ("turbulence_unswept", c(s0, i0), c(s0, i1)),
             ("turbulence_swept", c(s1, i0), c(s1, i1)),
         ] {
-            t.push(vec![
-                derivative.symbol().into(),
-                change.into(),
-                from.sweep_le_deg.into(),
-                from.turbulence_intensity_pct.into(),
-                to.sweep_le_deg.into(),
-                to.turbulence_intensity_pct.into(),
-                analysis.percent_change(derivative, from, to)?.into(),
-            ]);
+            rows.push(PercentChangeRow {
+                derivative: derivative.symbol().to_owned(),
+                change: change.to_owned(),
+                from_sweep_le_deg: from.sweep_le_deg,
+                from_turbulence_intensity_pct: from.turbulence_intensity_pct,
+                to_sweep_le_deg: to.sweep_le_deg,
+                to_turbulence_intensity_pct: to.turbulence_intensity_pct,
+                percent_change_pct: analysis.percent_change(derivative, from, to)?,
+            });
         }
     }
-    Ok(t)
+    Ok(PERCENT_CHANGES
+        .table(
+            "Percent change of the magnitude of the mean derivatives, 100·(|m₁| − |m₀|)/|m₀| (Sec 4.1.5)",
+            &rows,
+        )
+        .with_precision("percent_change_pct", Precision::Decimals(2))
+        .note(note))
 }
 
 /// How many NRMSD values are below 5 %, their means in smooth and turbulent
 /// flow, and the maximum, per derivative (the Sec 4.1.3 claims).
 fn nrmsd_summary(analysis: &StaticAnalysis, intensities: &[f64], note: &str) -> Table {
-    let mut t = Table::new(
-        "NRMSD per derivative: values below 5 %, means in smooth and turbulent flow, maximum",
-        &[
-            "derivative",
-            "subsets",
-            "below_5_pct",
-            "mean_smooth_pct",
-            "mean_turbulent_pct",
-            "max_pct",
-        ],
-    )
-    .with_all_precision(Precision::Decimals(2))
-    .with_precision("subsets", Precision::Plain)
-    .with_precision("below_5_pct", Precision::Plain)
-    .note(note);
+    let mut rows = Vec::new();
     for (derivative, _, _, _) in DERIVATIVES {
         let lines: Vec<(f64, f64)> = analysis
             .summaries
@@ -466,20 +497,27 @@ fn nrmsd_summary(analysis: &StaticAnalysis, intensities: &[f64], note: &str) -> 
                 .collect();
             v.iter().sum::<f64>() / v.len().max(1) as f64
         };
-        t.push(vec![
-            derivative.symbol().into(),
-            lines.len().into(),
-            lines.iter().filter(|(_, n)| *n < 5.0).count().into(),
-            mean_at(intensities[0]).into(),
-            mean_at(*intensities.last().expect("intensity")).into(),
-            lines
+        rows.push(NrmsdSummaryRow {
+            derivative: derivative.symbol().to_owned(),
+            subsets: lines.len(),
+            below_5_pct: lines.iter().filter(|(_, n)| *n < 5.0).count(),
+            mean_smooth_pct: mean_at(intensities[0]),
+            mean_turbulent_pct: mean_at(*intensities.last().expect("intensity")),
+            max_pct: lines
                 .iter()
                 .map(|(_, n)| *n)
-                .fold(f64::NEG_INFINITY, f64::max)
-                .into(),
-        ]);
+                .fold(f64::NEG_INFINITY, f64::max),
+        });
     }
-    t
+    NRMSD_SUMMARY
+        .table(
+            "NRMSD per derivative: values below 5 %, means in smooth and turbulent flow, maximum",
+            &rows,
+        )
+        .with_all_precision(Precision::Decimals(2))
+        .with_precision("subsets", Precision::Plain)
+        .with_precision("below_5_pct", Precision::Plain)
+        .note(note)
 }
 
 /// Figures 4-3…4-6: each force and moment against α, one line per β.

@@ -5,6 +5,10 @@
 //! rerun that changes nothing produces byte-identical files. Markdown and LaTeX
 //! use each column's display precision.
 
+mod rows;
+
+pub use rows::{columns_of, RowError};
+
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 
@@ -38,6 +42,27 @@ pub enum Precision {
     Significant(u8),
     /// Fixed number of decimals.
     Decimals(u8),
+}
+
+/// The row of a table of named quantities (`quantity`, `value`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct QuantityRow {
+    pub quantity: String,
+    pub value: Option<f64>,
+}
+
+impl QuantityRow {
+    pub fn new(quantity: impl Into<String>, value: impl Into<Option<f64>>) -> Self {
+        Self {
+            quantity: quantity.into(),
+            value: value.into(),
+        }
+    }
+
+    /// The value of `quantity` among `rows`.
+    pub fn find(rows: &[Self], quantity: &str) -> Option<f64> {
+        rows.iter().find(|r| r.quantity == quantity)?.value
+    }
 }
 
 /// One cell.
