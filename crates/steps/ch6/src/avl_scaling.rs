@@ -2,16 +2,19 @@
 //! intensity by the ratio rule of Eq 6-37, from the sweep-family regression
 //! (Table 4-13) → Eq 6-38 (Sec 6.1–6.2).
 
+use crate::equation::{publish_equation, DocumentId};
 use mavpc_aero::avl::parse_avl_model;
+use mavpc_aero::avl::AvlModel;
 use mavpc_aero::longitudinal::{
     scale_avl_model, trim_alpha_from_avl, AlphaDotCoupling, AvlScaling, ScalingConventions,
     SlopeUnits, TrimState, TrimVelocity, TunnelCoefficients, XAlphaForm, ZAlphaForm,
 };
 use mavpc_aero::models::ModelArtifact;
 use mavpc_aero::tunnel::DynamicFamily;
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Publish, Step, StepContext};
-use mavpc_render::equations::{parametric_json, parametric_latex};
-use mavpc_render::tables::{Precision, Table};
+use mavpc_engine::{
+    InputSpec, Inputs, ModelId, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
+};
+use mavpc_render::tables::{format_full, Precision, Table};
 use mavpc_steps_ch4::FittedFamily;
 use serde::{Deserialize, Serialize};
 
@@ -81,6 +84,60 @@ mavpc_engine::step_params! {
 /// The AVL-ratio scaling step.
 pub struct AvlRatioScaling;
 
+/// Eq 6-38 as a [`ModelArtifact`], for `linearize` and `modal_parametric`.
+pub const MODEL: ValueId<ModelArtifact> = ValueId::new("model");
+/// Eq 6-38: A0, A1, A2, B (I in %).
+pub const EQ_6_38: ModelId = ModelId::new("eq_6_38");
+/// Eq 6-38 in LaTeX.
+pub const EQ_6_38_TEX: DocumentId = DocumentId::new("eq_6_38_tex", "models/eq_6_38.tex");
+/// The ratio rule of Eq 6-37 entry by entry.
+pub const AVL_SCALING: TableId<ScaledEntryRow> = TableId::new("ch6_avl_scaling");
+/// The conventions and trim values of the scaling.
+pub const AVL_SCALING_CONVENTIONS: TableId<ConventionRow> =
+    TableId::new("ch6_avl_scaling_conventions");
+
+/// One scaled entry (i, j) of Eq 6-37: A_ij(I) = A_AVL,ij·P_ij(I)/P_ij(0).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ScaledEntryRow {
+    /// The state whose derivative the row of A gives (`u` for u̇).
+    pub rate_of: String,
+    /// The state of the column of A.
+    pub state: String,
+    /// A_AVL,ij (Eq 6-36), the constant of Eq 6-38.
+    pub avl_value: f64,
+    /// c0, c1, c2 of the normalized tunnel-theory expression P_ij(I).
+    pub expression_c0: f64,
+    pub expression_c1_per_pct: f64,
+    pub expression_c2_per_pct2: f64,
+    /// r1 = c1/c0 and r2 = c2/c0.
+    pub ratio_r1_per_pct: f64,
+    pub ratio_r2_per_pct2: f64,
+    /// A1_ij and A2_ij of Eq 6-38.
+    pub a1_per_pct: f64,
+    pub a2_per_pct2: f64,
+}
+
+/// One setting of the scaling with its status (calibrated, derived,
+/// convention), for the conventions table and the model's `conventions` list.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ConventionRow {
+    pub setting: String,
+    pub value: String,
+    pub status: String,
+    pub meaning: String,
+}
+
+impl ConventionRow {
+    fn new(setting: &str, value: String, status: &str, meaning: &str) -> Self {
+        Self {
+            setting: setting.to_owned(),
+            value,
+            status: status.to_owned(),
+            meaning: meaning.to_owned(),
+        }
+    }
+}
+
 impl Step for AvlRatioScaling {
     type Params = AvlScalingParams;
     const KIND: &'static str = "avl_scaling";
@@ -100,97 +157,103 @@ impl Step for AvlRatioScaling {
 
     fn outputs(_: &AvlScalingParams) -> Vec<OutputSpec> {
         vec![
-            OutputSpec::internal(
-                "model",
-                "Eq 6-38 as a ModelArtifact (A0 + A1·I + A2·I², I in %)",
-            ),
-            OutputSpec::model("eq_6_38", "Eq 6-38: A0, A1, A2, B (I in %)"),
-            OutputSpec::new(
-                "eq_6_38_tex",
-                Publish::Results("models/eq_6_38.tex".into()),
-                "Eq 6-38 in LaTeX",
-            ),
-            OutputSpec::table(
-                "ch6_avl_scaling",
+            MODEL.output("Eq 6-38 as a ModelArtifact (A0 + A1·I + A2·I², I in %)"),
+            EQ_6_38.output("Eq 6-38: A0, A1, A2, B (I in %)"),
+            EQ_6_38_TEX.output("Eq 6-38 in LaTeX"),
+            AVL_SCALING.output(
                 "per scaled entry: AVL value, tunnel-theory expression c0 + c1·I + c2·I², ratios, A1, A2",
             ),
-            OutputSpec::table(
-                "ch6_avl_scaling_conventions",
+            AVL_SCALING_CONVENTIONS.output(
                 "the conventions and trim values used, and their status (calibrated, derived, convention)",
             ),
         ]
     }
 
     fn run(p: &AvlScalingParams, inputs: &Inputs, _: &StepContext) -> anyhow::Result<Outputs> {
-        let regression: FittedFamily = inputs.value("regression")?;
-        anyhow::ensure!(
-            regression.family == DynamicFamily::Sweep,
-            "input `regression`: expected the sweep-family model (Table 4-13, Sec 6.1), got the {} family",
-            regression.family.name()
-        );
+        let regression = sweep_regression(inputs)?;
         let file = inputs.file("avl")?;
         let avl = parse_avl_model(file.text()?, &file.path)?;
         let tunnel = TunnelCoefficients::from_models(&regression.models)
             .map_err(|e| anyhow::anyhow!("input `regression`: {e}"))?;
-        let conventions = ScalingConventions {
-            slope_units: p.slope_units,
-            z_alpha_form: p.z_alpha_form,
-            x_alpha_form: p.x_alpha_form,
-            alpha_dot_coupling: p.alpha_dot_coupling,
-            trim_velocity: p.trim_velocity,
-        };
+        let conventions = scaling_conventions(p);
         let trim = trim_state(p, &tunnel, &avl)?;
         let scaling = scale_avl_model(&avl.longitudinal, &tunnel, &trim, &conventions)
             .map_err(|e| anyhow::anyhow!("{}: {e}", file.path))?;
         let settings = settings(p, &trim, &conventions);
-        let conventions_text: Vec<String> = settings
-            .iter()
-            .map(|s| format!("{} = {} ({}): {}", s.name, s.value, s.status, s.meaning))
-            .collect();
-        let artifact = ModelArtifact {
-            equation: "Eq 6-38".into(),
-            data_note: regression.data_note.clone(),
-            conventions: conventions_text.clone(),
-            model: scaling.model.clone(),
-        };
-        let mut notes = vec![
-            regression.data_note.clone(),
-            avl.provenance_note.clone(),
-            "A(I) = A0 + A1·I + A2·I², I = turbulence intensity in %; A0 and B are the AVL model (Eq 6-36); \
-             only the u and w columns of rows u̇, ẇ, q̇ depend on I (ratio rule of Eq 6-37)."
-                .to_owned(),
-        ];
-        notes.extend(conventions_text);
+        let conventions_text: Vec<String> = settings.iter().map(convention_sentence).collect();
+        let notes = equation_notes(&regression, &avl, &conventions_text);
 
         let mut out = Outputs::new();
-        out.value("model", &artifact)?;
-        out.value("eq_6_38", &parametric_json(&scaling.model, &notes))?;
-        let mut comments = vec![
-            "Eq 6-38 (Roberts 2012): longitudinal GenMAV model parametric in turbulence intensity I (%)."
-                .to_owned(),
-            "Generated by mavpc (step avl_scaling); do not edit.".to_owned(),
-        ];
-        comments.extend(notes.iter().cloned());
-        out.text(
-            "eq_6_38_tex",
-            parametric_latex(&scaling.model, "I", 4, &comments),
-        );
+        out.value(
+            MODEL,
+            &ModelArtifact {
+                equation: "Eq 6-38".into(),
+                data_note: regression.data_note.clone(),
+                conventions: conventions_text,
+                model: scaling.model.clone(),
+            },
+        )?;
+        publish_equation::<Self>(
+            &mut out,
+            EQ_6_38,
+            EQ_6_38_TEX,
+            &scaling.model,
+            "Eq 6-38 (Roberts 2012): longitudinal GenMAV model parametric in turbulence intensity I (%).",
+            "I",
+            &notes,
+        )?;
+        out.table(AVL_SCALING, entries_table(&scaling, &regression.data_note));
         out.table(
-            "ch6_avl_scaling",
-            entries_table(&scaling, &regression.data_note),
-        );
-        out.table(
-            "ch6_avl_scaling_conventions",
+            AVL_SCALING_CONVENTIONS,
             settings_table(&settings, &regression.data_note),
         );
         Ok(out)
     }
 }
 
+/// The input `regression`, which must be the sweep family (Table 4-13, Sec 6.1).
+fn sweep_regression(inputs: &Inputs) -> anyhow::Result<FittedFamily> {
+    let regression: FittedFamily = inputs.value("regression")?;
+    anyhow::ensure!(
+        regression.family == DynamicFamily::Sweep,
+        "input `regression`: expected the sweep-family model (Table 4-13, Sec 6.1), got the {} family",
+        regression.family.name()
+    );
+    Ok(regression)
+}
+
+fn scaling_conventions(p: &AvlScalingParams) -> ScalingConventions {
+    ScalingConventions {
+        slope_units: p.slope_units,
+        z_alpha_form: p.z_alpha_form,
+        x_alpha_form: p.x_alpha_form,
+        alpha_dot_coupling: p.alpha_dot_coupling,
+        trim_velocity: p.trim_velocity,
+    }
+}
+
+/// The notes of Eq 6-38: provenance of the regression and of the AVL model,
+/// the form of A(I), and the conventions used.
+fn equation_notes(
+    regression: &FittedFamily,
+    avl: &AvlModel,
+    conventions: &[String],
+) -> Vec<String> {
+    let mut notes = vec![
+        regression.data_note.clone(),
+        avl.provenance_note.clone(),
+        "A(I) = A0 + A1·I + A2·I², I = turbulence intensity in %; A0 and B are the AVL model (Eq 6-36); \
+         only the u and w columns of rows u̇, ẇ, q̇ depend on I (ratio rule of Eq 6-37)."
+            .to_owned(),
+    ];
+    notes.extend(conventions.iter().cloned());
+    notes
+}
+
 fn trim_state(
     p: &AvlScalingParams,
     tunnel: &TunnelCoefficients,
-    avl: &mavpc_aero::avl::AvlModel,
+    avl: &AvlModel,
 ) -> anyhow::Result<TrimState> {
     Ok(match p.trim {
         TrimSource::Calibrated => TrimState {
@@ -216,15 +279,6 @@ fn trim_state(
     })
 }
 
-/// One setting of the scaling with its status, for the conventions table and
-/// the model's `conventions` list.
-struct Setting {
-    name: &'static str,
-    value: String,
-    status: &'static str,
-    meaning: &'static str,
-}
-
 fn enum_name<T: Serialize>(v: &T) -> String {
     serde_json::to_value(v)
         .ok()
@@ -232,154 +286,157 @@ fn enum_name<T: Serialize>(v: &T) -> String {
         .unwrap_or_default()
 }
 
-fn settings(p: &AvlScalingParams, trim: &TrimState, c: &ScalingConventions) -> Vec<Setting> {
+/// The status of a value fitted to the printed digits.
+const CALIBRATED: &str = "calibrated against the publication, not derived";
+
+/// Every setting of the scaling: the trim state, then the conventions.
+fn settings(p: &AvlScalingParams, trim: &TrimState, c: &ScalingConventions) -> Vec<ConventionRow> {
+    let mut rows = trim_settings(p, trim);
+    rows.extend(convention_settings(c));
+    rows
+}
+
+/// The trim source and the trim state it gave (Eq 6-7…6-9, Eq 6-25…6-34).
+fn trim_settings(p: &AvlScalingParams, trim: &TrimState) -> Vec<ConventionRow> {
     let trim_status = match p.trim {
-        TrimSource::Calibrated => "calibrated against the publication, not derived",
+        TrimSource::Calibrated => CALIBRATED,
         TrimSource::APriori => "derived (a-priori trim)",
     };
-    let number = mavpc_render::tables::format_full;
+    let trim_value = |setting, value, meaning| {
+        ConventionRow::new(setting, format_full(value), trim_status, meaning)
+    };
     vec![
-        Setting {
-            name: "trim",
-            value: enum_name(&p.trim),
-            status: "choice",
-            meaning: "source of the trim state",
-        },
-        Setting {
-            name: "trim_alpha_rad",
-            value: number(trim.alpha_rad),
-            status: trim_status,
-            meaning: "α0 in the sines and cosines of Eq 6-25…6-34",
-        },
-        Setting {
-            name: "mass_time_s",
-            value: number(trim.mass_time_s),
-            status: "calibrated against the publication, not derived",
-            meaning: "M = m·u0/(Q·S_ref), next to the α̇ derivatives",
-        },
-        Setting {
-            name: "trim_lift_coefficient",
-            value: number(trim.lift_coefficient),
-            status: trim_status,
-            meaning: "CL_trim at I = 0 (Eq 6-7)",
-        },
-        Setting {
-            name: "trim_drag_coefficient",
-            value: number(trim.drag_coefficient),
-            status: trim_status,
-            meaning: "CD_trim at I = 0 (Eq 6-8)",
-        },
-        Setting {
-            name: "trim_pitching_moment_coefficient",
-            value: number(trim.pitching_moment_coefficient),
-            status: trim_status,
-            meaning: "CM_trim at I = 0 (Eq 6-9)",
-        },
-        Setting {
-            name: "derivative_alpha_rad",
-            value: number(trim.derivative_alpha_rad),
-            status: trim_status,
-            meaning: "α of the α–α̇ cross terms and CD_α²·α",
-        },
-        Setting {
-            name: "slope_units",
-            value: enum_name(&c.slope_units),
-            status: convention_status(c.slope_units == SlopeUnits::NaturalAsIs),
-            meaning: "natural_as_is: per-degree slopes used as if per radian",
-        },
-        Setting {
-            name: "z_alpha_form",
-            value: enum_name(&c.z_alpha_form),
-            status: convention_status(c.z_alpha_form == ZAlphaForm::Thesis),
-            meaning: "thesis: Eq 6-26's c·(CD_t − CL_α), a derivation slip",
-        },
-        Setting {
-            name: "x_alpha_form",
-            value: enum_name(&c.x_alpha_form),
-            status: convention_status(c.x_alpha_form == XAlphaForm::Thesis),
-            meaning: "thesis: Eq 6-25's single CD_α²·α0",
-        },
-        Setting {
-            name: "alpha_dot_coupling",
-            value: enum_name(&c.alpha_dot_coupling),
-            status: convention_status(c.alpha_dot_coupling == AlphaDotCoupling::PitchReversed),
-            meaning: "pitch_reversed: CM_α̇ coupling opposite to the printed Eq 6-34",
-        },
-        Setting {
-            name: "trim_velocity",
-            value: enum_name(&c.trim_velocity),
-            status: convention_status(c.trim_velocity == TrimVelocity::BodyComponents),
-            meaning: "body_components: u0 = V cos α0, w0 = V sin α0",
-        },
+        ConventionRow::new(
+            "trim",
+            enum_name(&p.trim),
+            "choice",
+            "source of the trim state",
+        ),
+        trim_value(
+            "trim_alpha_rad",
+            trim.alpha_rad,
+            "α0 in the sines and cosines of Eq 6-25…6-34",
+        ),
+        ConventionRow::new(
+            "mass_time_s",
+            format_full(trim.mass_time_s),
+            CALIBRATED,
+            "M = m·u0/(Q·S_ref), next to the α̇ derivatives",
+        ),
+        trim_value(
+            "trim_lift_coefficient",
+            trim.lift_coefficient,
+            "CL_trim at I = 0 (Eq 6-7)",
+        ),
+        trim_value(
+            "trim_drag_coefficient",
+            trim.drag_coefficient,
+            "CD_trim at I = 0 (Eq 6-8)",
+        ),
+        trim_value(
+            "trim_pitching_moment_coefficient",
+            trim.pitching_moment_coefficient,
+            "CM_trim at I = 0 (Eq 6-9)",
+        ),
+        trim_value(
+            "derivative_alpha_rad",
+            trim.derivative_alpha_rad,
+            "α of the α–α̇ cross terms and CD_α²·α",
+        ),
     ]
 }
 
-fn convention_status(reproducing: bool) -> &'static str {
-    if reproducing {
-        "convention reproducing the publication"
-    } else {
-        "alternative convention"
-    }
+/// The conventions of Eq 6-25…6-34, each marked as reproducing the
+/// publication or as the alternative.
+fn convention_settings(c: &ScalingConventions) -> Vec<ConventionRow> {
+    let convention = |setting, value: String, reproducing: bool, meaning| {
+        let status = if reproducing {
+            "convention reproducing the publication"
+        } else {
+            "alternative convention"
+        };
+        ConventionRow::new(setting, value, status, meaning)
+    };
+    vec![
+        convention(
+            "slope_units",
+            enum_name(&c.slope_units),
+            c.slope_units == SlopeUnits::NaturalAsIs,
+            "natural_as_is: per-degree slopes used as if per radian",
+        ),
+        convention(
+            "z_alpha_form",
+            enum_name(&c.z_alpha_form),
+            c.z_alpha_form == ZAlphaForm::Thesis,
+            "thesis: Eq 6-26's c·(CD_t − CL_α), a derivation slip",
+        ),
+        convention(
+            "x_alpha_form",
+            enum_name(&c.x_alpha_form),
+            c.x_alpha_form == XAlphaForm::Thesis,
+            "thesis: Eq 6-25's single CD_α²·α0",
+        ),
+        convention(
+            "alpha_dot_coupling",
+            enum_name(&c.alpha_dot_coupling),
+            c.alpha_dot_coupling == AlphaDotCoupling::PitchReversed,
+            "pitch_reversed: CM_α̇ coupling opposite to the printed Eq 6-34",
+        ),
+        convention(
+            "trim_velocity",
+            enum_name(&c.trim_velocity),
+            c.trim_velocity == TrimVelocity::BodyComponents,
+            "body_components: u0 = V cos α0, w0 = V sin α0",
+        ),
+    ]
 }
 
-fn settings_table(settings: &[Setting], note: &str) -> Table {
-    let mut t = Table::new(
-        "Conventions and trim values of the AVL-ratio scaling (Eq 6-37/6-38)",
-        &["setting", "value", "status", "meaning"],
-    )
-    .note(note)
-    .note(
-        "The trim state is not printed in the dissertation; the calibrated values are a minimax fit to the \
-         printed digits of Eq 6-38 and Eq 6-40, not a derivation.",
-    );
-    for s in settings {
-        t.push(vec![
-            s.name.into(),
-            s.value.as_str().into(),
-            s.status.into(),
-            s.meaning.into(),
-        ]);
-    }
-    t
+/// A setting as one sentence of the model's `conventions` list.
+fn convention_sentence(s: &ConventionRow) -> String {
+    format!("{} = {} ({}): {}", s.setting, s.value, s.status, s.meaning)
+}
+
+fn settings_table(settings: &[ConventionRow], note: &str) -> Table {
+    AVL_SCALING_CONVENTIONS
+        .table(
+            "Conventions and trim values of the AVL-ratio scaling (Eq 6-37/6-38)",
+            settings,
+        )
+        .note(note)
+        .note(
+            "The trim state is not printed in the dissertation; the calibrated values are a minimax fit to the \
+             printed digits of Eq 6-38 and Eq 6-40, not a derivation.",
+        )
 }
 
 fn entries_table(scaling: &AvlScaling, note: &str) -> Table {
-    let mut t = Table::new(
-        "AVL-ratio scaling of Eq 6-37 per entry: A_ij(I) = A_AVL,ij·P_ij(I)/P_ij(0)",
-        &[
-            "rate_of",
-            "state",
-            "avl_value",
-            "expression_c0",
-            "expression_c1_per_pct",
-            "expression_c2_per_pct2",
-            "ratio_r1_per_pct",
-            "ratio_r2_per_pct2",
-            "a1_per_pct",
-            "a2_per_pct2",
-        ],
-    )
-    .with_all_precision(Precision::Significant(6))
-    .with_precision("rate_of", Precision::Plain)
-    .with_precision("state", Precision::Plain)
-    .note(note)
-    .note(
-        "P_ij: normalized tunnel-theory expression of entry (i, j) from Eq 6-25…6-34 with the Table 4-13 \
-         coefficients (constant factors that cancel in the ratio dropped); r1 = c1/c0, r2 = c2/c0.",
-    );
-    for e in &scaling.entries {
-        t.push(vec![
-            e.rate_of.as_str().into(),
-            e.state.as_str().into(),
-            e.avl_value.into(),
-            e.expression[0].into(),
-            e.expression[1].into(),
-            e.expression[2].into(),
-            e.relative_linear_per_pct.into(),
-            e.relative_quadratic_per_pct2.into(),
-            e.linear_coefficient.into(),
-            e.quadratic_coefficient.into(),
-        ]);
-    }
-    t
+    let rows: Vec<ScaledEntryRow> = scaling
+        .entries
+        .iter()
+        .map(|e| ScaledEntryRow {
+            rate_of: e.rate_of.clone(),
+            state: e.state.clone(),
+            avl_value: e.avl_value,
+            expression_c0: e.expression[0],
+            expression_c1_per_pct: e.expression[1],
+            expression_c2_per_pct2: e.expression[2],
+            ratio_r1_per_pct: e.relative_linear_per_pct,
+            ratio_r2_per_pct2: e.relative_quadratic_per_pct2,
+            a1_per_pct: e.linear_coefficient,
+            a2_per_pct2: e.quadratic_coefficient,
+        })
+        .collect();
+    AVL_SCALING
+        .table(
+            "AVL-ratio scaling of Eq 6-37 per entry: A_ij(I) = A_AVL,ij·P_ij(I)/P_ij(0)",
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(6))
+        .with_precision("rate_of", Precision::Plain)
+        .with_precision("state", Precision::Plain)
+        .note(note)
+        .note(
+            "P_ij: normalized tunnel-theory expression of entry (i, j) from Eq 6-25…6-34 with the Table 4-13 \
+             coefficients (constant factors that cancel in the ratio dropped); r1 = c1/c0, r2 = c2/c0.",
+        )
 }

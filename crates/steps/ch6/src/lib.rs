@@ -1,12 +1,14 @@
 //! Chapter 6, Sections 6.1–6.4 (the aircraft model parametric in turbulence):
 //! the steps `avl_scaling` (Eq 6-37/6-38), `linearize` (Eq 6-40) and
 //! `modal_parametric` (Figs 6-1…6-10, the parameterized columns of
-//! Tables 6-1…6-4), their benchmark and their report assessments.
+//! Tables 6-1…6-4), their benchmark and their report assessments. Each step's
+//! module declares the ids of the artifacts it publishes.
 
 mod assess;
-mod avl_scaling;
+pub mod avl_scaling;
 mod bench;
-mod linearize;
+pub mod equation;
+pub mod linearize;
 mod modal_parametric;
 
 pub use assess::assess;
