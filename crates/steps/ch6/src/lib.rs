@@ -9,7 +9,8 @@ pub mod avl_scaling;
 mod bench;
 pub mod equation;
 pub mod linearize;
-mod modal_parametric;
+mod modal_figures;
+pub mod modal_parametric;
 
 pub use assess::assess;
 pub use avl_scaling::{AvlRatioScaling, AvlScalingParams, TrimSource};

@@ -1,21 +1,23 @@
 //! Step `modal_parametric`: eigen-analysis of the quadratic (Eq 6-38) and the
 //! linearized (Eq 6-40) models over turbulence intensity (Sec 6.3, 6.4.2,
 //! 6.4.3): root loci (Figs 6-1, 6-6), damping and frequency (6-2, 6-7), mode
-//! shapes relative to θ (6-3…6-5, 6-8…6-10), the phugoid split, and the
-//! parameterized columns of Tables 6-1…6-4 at the nominal intensity.
+//! shapes relative to θ (6-3…6-5, 6-8…6-10; drawn in [`crate::modal_figures`]),
+//! the phugoid split, and the parameterized columns of Tables 6-1…6-4 at the
+//! nominal intensity.
 
+use crate::modal_figures::{damping_frequency, root_locus, shape_figure, ModelNames};
 use mavpc_aero::longitudinal::{
-    find_phugoid_split, modal_sweep, mode_shape, unwrap_phase_deg, LongitudinalStates, ModalSweep,
-    ModeRole, ModeShape, PhugoidSplit, RelativeComponent,
+    find_phugoid_split, modal_sweep, mode_shape, LongitudinalStates, ModalSweep, ModeRole,
+    ModeShape, PhugoidSplit,
 };
 use mavpc_aero::models::ModelArtifact;
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
-use mavpc_numerics::control::ComplexValue;
-use mavpc_numerics::linsys::{
-    damping_ratio, eigen, natural_frequency, Complex, ParametricStateSpace,
+use mavpc_engine::{
+    FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
 };
-use mavpc_render::figures::{Figure, Legend, Marker, Panel, Series};
-use mavpc_render::tables::{Cell, Precision, Table};
+use mavpc_numerics::control::ComplexValue;
+use mavpc_numerics::linsys::{damping_ratio, eigen, natural_frequency, ParametricStateSpace};
+use mavpc_render::tables::{columns_of, format_full, Precision, Table};
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 mavpc_engine::step_params! {
@@ -82,18 +84,155 @@ pub struct NominalModes {
     pub data_note: String,
 }
 
-const FIGURE_IDS: [&str; 10] = [
-    "fig_6_1", "fig_6_2", "fig_6_3", "fig_6_4", "fig_6_5", "fig_6_6", "fig_6_7", "fig_6_8",
-    "fig_6_9", "fig_6_10",
+/// Fig 6-1: root locus of Eq 6-38 over I.
+pub const FIG_6_1: FigureId = FigureId::new("fig_6_1");
+/// Fig 6-2: damping ratio and frequency of the Eq 6-38 modes.
+pub const FIG_6_2: FigureId = FigureId::new("fig_6_2");
+/// Fig 6-3: short-period shape of Eq 6-38.
+pub const FIG_6_3: FigureId = FigureId::new("fig_6_3");
+/// Fig 6-4: shape of the phugoid branch that becomes divergent (Eq 6-38).
+pub const FIG_6_4: FigureId = FigureId::new("fig_6_4");
+/// Fig 6-5: shape of the phugoid branch that becomes convergent (Eq 6-38).
+pub const FIG_6_5: FigureId = FigureId::new("fig_6_5");
+/// Fig 6-6: root locus of Eq 6-40 over I.
+pub const FIG_6_6: FigureId = FigureId::new("fig_6_6");
+/// Fig 6-7: damping ratio and frequency, Eq 6-38 against Eq 6-40.
+pub const FIG_6_7: FigureId = FigureId::new("fig_6_7");
+/// Fig 6-8: short-period shape, Eq 6-38 against Eq 6-40.
+pub const FIG_6_8: FigureId = FigureId::new("fig_6_8");
+/// Fig 6-9: divergent phugoid branch shape, Eq 6-38 against Eq 6-40.
+pub const FIG_6_9: FigureId = FigureId::new("fig_6_9");
+/// Fig 6-10: convergent phugoid branch shape, Eq 6-38 against Eq 6-40.
+pub const FIG_6_10: FigureId = FigureId::new("fig_6_10");
+/// Figs 6-1…6-10 in order (Figs 6-11 onwards belong to Section 6.5).
+pub const FIGURES: [FigureId; 10] = [
+    FIG_6_1, FIG_6_2, FIG_6_3, FIG_6_4, FIG_6_5, FIG_6_6, FIG_6_7, FIG_6_8, FIG_6_9, FIG_6_10,
 ];
 
-/// The published tables of the nominal modes: id, role, magnitude (or phase).
-const NOMINAL_TABLES: [(&str, bool, bool); 4] = [
-    ("ch6_table_6_1_parameterized", true, false),
-    ("ch6_table_6_2_parameterized", true, true),
-    ("ch6_table_6_3_parameterized", false, false),
-    ("ch6_table_6_4_parameterized", false, true),
-];
+/// Table 6-1, parameterized column: short-period magnitudes.
+pub const TABLE_6_1_PARAMETERIZED: TableId<ShortPeriodMagnitudeRow> =
+    TableId::new("ch6_table_6_1_parameterized");
+/// Table 6-2, parameterized column: short-period phase leads.
+pub const TABLE_6_2_PARAMETERIZED: TableId<ShortPeriodPhaseRow> =
+    TableId::new("ch6_table_6_2_parameterized");
+/// Table 6-3, parameterized column: phugoid magnitudes.
+pub const TABLE_6_3_PARAMETERIZED: TableId<PhugoidMagnitudeRow> =
+    TableId::new("ch6_table_6_3_parameterized");
+/// Table 6-4, parameterized column: phugoid phase leads.
+pub const TABLE_6_4_PARAMETERIZED: TableId<PhugoidPhaseRow> =
+    TableId::new("ch6_table_6_4_parameterized");
+/// The intensity of the phugoid split, both models.
+pub const PHUGOID_SPLIT: TableId<PhugoidSplitRow> = TableId::new("ch6_phugoid_split");
+/// The modes at the start, nominal and end of the sweep.
+pub const PARAMETRIC_MODES: TableId<ParametricModeRow> = TableId::new("ch6_parametric_modes");
+/// The modes at the nominal intensity, for the polynomial chaos steps.
+pub const NOMINAL_MODES: ValueId<NominalModes> = ValueId::new("nominal_modes");
+
+/// One state of Table 6-1, parameterized column: |x/θ| of the short period.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ShortPeriodMagnitudeRow {
+    pub state: String,
+    pub parameterized_short_period: f64,
+}
+
+/// One state of Table 6-2, parameterized column: arg(x/θ) of the short
+/// period in degrees.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ShortPeriodPhaseRow {
+    pub state: String,
+    pub parameterized_short_period_deg: f64,
+}
+
+/// One state of Table 6-3, parameterized column: |x/θ| of the phugoid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PhugoidMagnitudeRow {
+    pub state: String,
+    pub parameterized_phugoid: f64,
+}
+
+/// One state of Table 6-4, parameterized column: arg(x/θ) of the phugoid
+/// in degrees.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PhugoidPhaseRow {
+    pub state: String,
+    pub parameterized_phugoid_deg: f64,
+}
+
+/// A row of one of the parameterized columns of Tables 6-1…6-4: which mode
+/// and which part of its shape the table lists.
+trait NominalShapeRow: Serialize + DeserializeOwned {
+    /// The short period (Tables 6-1, 6-2), else the phugoid (6-3, 6-4).
+    const SHORT_PERIOD: bool;
+    /// Phase leads (Tables 6-2, 6-4), else magnitudes (6-1, 6-3).
+    const PHASE: bool;
+    fn new(state: String, value: f64) -> Self;
+}
+
+impl NominalShapeRow for ShortPeriodMagnitudeRow {
+    const SHORT_PERIOD: bool = true;
+    const PHASE: bool = false;
+    fn new(state: String, parameterized_short_period: f64) -> Self {
+        Self {
+            state,
+            parameterized_short_period,
+        }
+    }
+}
+
+impl NominalShapeRow for ShortPeriodPhaseRow {
+    const SHORT_PERIOD: bool = true;
+    const PHASE: bool = true;
+    fn new(state: String, parameterized_short_period_deg: f64) -> Self {
+        Self {
+            state,
+            parameterized_short_period_deg,
+        }
+    }
+}
+
+impl NominalShapeRow for PhugoidMagnitudeRow {
+    const SHORT_PERIOD: bool = false;
+    const PHASE: bool = false;
+    fn new(state: String, parameterized_phugoid: f64) -> Self {
+        Self {
+            state,
+            parameterized_phugoid,
+        }
+    }
+}
+
+impl NominalShapeRow for PhugoidPhaseRow {
+    const SHORT_PERIOD: bool = false;
+    const PHASE: bool = true;
+    fn new(state: String, parameterized_phugoid_deg: f64) -> Self {
+        Self {
+            state,
+            parameterized_phugoid_deg,
+        }
+    }
+}
+
+/// One model's phugoid split (empty if none up to the search limit).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PhugoidSplitRow {
+    pub model: String,
+    pub phugoid_split_intensity_pct: Option<f64>,
+    pub double_root_per_s: Option<f64>,
+    /// `yes` if the split lies inside the plotted range, `no` if beyond it.
+    pub within_plotted_range: Option<String>,
+}
+
+/// One tracked branch of one model at one intensity.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ParametricModeRow {
+    pub model: String,
+    pub turbulence_intensity_pct: f64,
+    pub mode: String,
+    pub eigenvalue_real_per_s: f64,
+    pub eigenvalue_imag_rad_s: f64,
+    pub damping_ratio: f64,
+    pub natural_frequency_rad_s: f64,
+}
 
 impl Step for ModalParametric {
     type Params = ModalParametricParams;
@@ -116,50 +255,29 @@ impl Step for ModalParametric {
     }
 
     fn outputs(_: &ModalParametricParams) -> Vec<OutputSpec> {
-        let docs = [
-            "root locus of Eq 6-38 over I, with the phugoid zoom",
-            "damping ratio and frequency of the Eq 6-38 modes against I",
-            "short-period shape of Eq 6-38 relative to θ against I",
-            "shape of the phugoid branch that becomes divergent (Eq 6-38)",
-            "shape of the phugoid branch that becomes convergent (Eq 6-38)",
-            "root locus of Eq 6-40 over I, with the phugoid zoom",
-            "damping ratio and frequency: Eq 6-38 against Eq 6-40",
-            "short-period shape: Eq 6-38 against Eq 6-40",
-            "divergent phugoid branch shape: Eq 6-38 against Eq 6-40",
-            "convergent phugoid branch shape: Eq 6-38 against Eq 6-40",
-        ];
-        let mut out: Vec<OutputSpec> = FIGURE_IDS
-            .iter()
-            .zip(docs)
-            .map(|(id, doc)| OutputSpec::figure(id, doc))
-            .collect();
-        for (id, short_period, phase) in NOMINAL_TABLES {
-            out.push(OutputSpec::table(
-                id,
-                format!(
-                    "{} of u, α, q relative to θ, {} mode, parameterized system",
-                    if phase { "phase leads" } else { "magnitudes" },
-                    if short_period {
-                        "short-period"
-                    } else {
-                        "phugoid"
-                    }
-                ),
-            ));
-        }
-        out.push(OutputSpec::table(
-            "ch6_phugoid_split",
-            "intensity at which the phugoid splits into two real roots, both models",
-        ));
-        out.push(OutputSpec::table(
-            "ch6_parametric_modes",
-            "eigenvalues, damping and frequency at the start, nominal and end of the sweep",
-        ));
-        out.push(OutputSpec::internal(
-            "nominal_modes",
-            "short-period and phugoid eigenvalues and shapes at the nominal intensity",
-        ));
-        out
+        vec![
+            FIG_6_1.output("root locus of Eq 6-38 over I, with the phugoid zoom"),
+            FIG_6_2.output("damping ratio and frequency of the Eq 6-38 modes against I"),
+            FIG_6_3.output("short-period shape of Eq 6-38 relative to θ against I"),
+            FIG_6_4.output("shape of the phugoid branch that becomes divergent (Eq 6-38)"),
+            FIG_6_5.output("shape of the phugoid branch that becomes convergent (Eq 6-38)"),
+            FIG_6_6.output("root locus of Eq 6-40 over I, with the phugoid zoom"),
+            FIG_6_7.output("damping ratio and frequency: Eq 6-38 against Eq 6-40"),
+            FIG_6_8.output("short-period shape: Eq 6-38 against Eq 6-40"),
+            FIG_6_9.output("divergent phugoid branch shape: Eq 6-38 against Eq 6-40"),
+            FIG_6_10.output("convergent phugoid branch shape: Eq 6-38 against Eq 6-40"),
+            nominal_output(TABLE_6_1_PARAMETERIZED),
+            nominal_output(TABLE_6_2_PARAMETERIZED),
+            nominal_output(TABLE_6_3_PARAMETERIZED),
+            nominal_output(TABLE_6_4_PARAMETERIZED),
+            PHUGOID_SPLIT
+                .output("intensity at which the phugoid splits into two real roots, both models"),
+            PARAMETRIC_MODES.output(
+                "eigenvalues, damping and frequency at the start, nominal and end of the sweep",
+            ),
+            NOMINAL_MODES
+                .output("short-period and phugoid eigenvalues and shapes at the nominal intensity"),
+        ]
     }
 
     fn run(
@@ -171,28 +289,16 @@ impl Step for ModalParametric {
         let linear: ModelArtifact = inputs.value("linear")?;
         let grid = intensity_grid(p)?;
         ctx.set_work(2 * grid.len() as u64, "intensities");
-        let sweep = |m: &ModelArtifact| {
-            let s = modal_sweep(&m.model, &grid, p.flight_speed_m_s)
-                .map_err(|e| anyhow::anyhow!("{}: {e}", m.equation));
-            ctx.advance(grid.len() as u64);
-            s
-        };
-        let (q_sweep, l_sweep) = (sweep(&quadratic)?, sweep(&linear)?);
-        let split = |m: &ModelArtifact| {
-            find_phugoid_split(
-                &m.model,
-                p.intensity_min_pct,
-                p.split_search_max_pct,
-                p.intensity_step_pct,
-            )
-            .map_err(|e| anyhow::anyhow!("{}: {e}", m.equation))
-        };
-        let (q_split, l_split) = (split(&quadratic)?, split(&linear)?);
+        let (q_sweep, l_sweep) = (
+            sweep(&quadratic, &grid, p, ctx)?,
+            sweep(&linear, &grid, p, ctx)?,
+        );
+        let (q_split, l_split) = (phugoid_split(&quadratic, p)?, phugoid_split(&linear, p)?);
         let nominal = nominal_modes(&linear, p)?;
         let note = format!(
             "{} α = w/U0 with U0 = {} m/s.",
             quadratic.data_note,
-            mavpc_render::tables::format_full(p.flight_speed_m_s)
+            format_full(p.flight_speed_m_s)
         );
         let names = ModelNames {
             quadratic: &quadratic.equation,
@@ -200,66 +306,19 @@ impl Step for ModalParametric {
         };
 
         let mut out = Outputs::new();
-        out.figure(
-            "fig_6_1",
-            root_locus(
-                &q_sweep,
-                &format!(
-                    "Eigenvalues of the parameterized system ({})",
-                    names.quadratic
-                ),
-                p,
-                &note,
-            ),
-        );
-        out.figure(
-            "fig_6_6",
-            root_locus(
-                &l_sweep,
-                &format!(
-                    "Eigenvalues of the linearized parametric system ({})",
-                    names.linear
-                ),
-                p,
-                &note,
-            ),
-        );
-        out.figure("fig_6_2", damping_frequency(&[&q_sweep], names, p, &note));
-        out.figure(
-            "fig_6_7",
-            damping_frequency(&[&q_sweep, &l_sweep], names, p, &note),
-        );
-        for (single, comparison, role) in [
-            ("fig_6_3", "fig_6_8", ModeRole::ShortPeriod),
-            ("fig_6_4", "fig_6_9", ModeRole::PhugoidDivergent),
-            ("fig_6_5", "fig_6_10", ModeRole::PhugoidConvergent),
-        ] {
-            out.figure(single, shape_figure(&[&q_sweep], role, names, p, &note));
-            out.figure(
-                comparison,
-                shape_figure(&[&q_sweep, &l_sweep], role, names, p, &note),
-            );
-        }
-        for (id, short_period, phase) in NOMINAL_TABLES {
-            out.table(id, nominal_table(&nominal, short_period, phase, &note));
-        }
+        figures(&mut out, [&q_sweep, &l_sweep], names, p, &note);
+        nominal_tables(&mut out, &nominal, &note);
         out.table(
-            "ch6_phugoid_split",
+            PHUGOID_SPLIT,
             split_table(&[(&quadratic, q_split), (&linear, l_split)], p, &note),
         );
         out.table(
-            "ch6_parametric_modes",
+            PARAMETRIC_MODES,
             modes_table(&[(&quadratic, &q_sweep), (&linear, &l_sweep)], p, &note),
         );
-        out.value("nominal_modes", &nominal)?;
+        out.value(NOMINAL_MODES, &nominal)?;
         Ok(out)
     }
-}
-
-#[derive(Clone, Copy)]
-struct ModelNames<'a> {
-    quadratic: &'a str,
-    linear: &'a str,
 }
 
 /// I = min + k·step, k = 0…n (exact multiples, no accumulated rounding).
@@ -279,6 +338,34 @@ fn intensity_grid(p: &ModalParametricParams) -> anyhow::Result<Vec<f64>> {
         "params: the range {lo}…{hi} % must be a whole number (at most 10⁶) of steps of {h} %"
     );
     Ok((0..=n as usize).map(|k| lo + k as f64 * h).collect())
+}
+
+/// The modes of `m` at every intensity of `grid`, branches tracked in I.
+fn sweep(
+    m: &ModelArtifact,
+    grid: &[f64],
+    p: &ModalParametricParams,
+    ctx: &StepContext,
+) -> anyhow::Result<ModalSweep> {
+    let s = modal_sweep(&m.model, grid, p.flight_speed_m_s)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", m.equation));
+    ctx.advance(grid.len() as u64);
+    s
+}
+
+/// Where the phugoid of `m` splits into two real roots (Sec 6.3.1), searched
+/// up to `split_search_max_pct`.
+fn phugoid_split(
+    m: &ModelArtifact,
+    p: &ModalParametricParams,
+) -> anyhow::Result<Option<PhugoidSplit>> {
+    find_phugoid_split(
+        &m.model,
+        p.intensity_min_pct,
+        p.split_search_max_pct,
+        p.intensity_step_pct,
+    )
+    .map_err(|e| anyhow::anyhow!("{}: {e}", m.equation))
 }
 
 /// The short-period and phugoid modes of the linear model at the nominal
@@ -318,7 +405,8 @@ fn nominal_modes(
     })
 }
 
-fn role_label(role: ModeRole) -> &'static str {
+/// The mode names of the legends and of the modes table.
+pub(crate) fn role_label(role: ModeRole) -> &'static str {
     match role {
         ModeRole::ShortPeriod => "short period",
         ModeRole::PhugoidDivergent => "phugoid that becomes unstable",
@@ -326,329 +414,130 @@ fn role_label(role: ModeRole) -> &'static str {
     }
 }
 
-fn role_color(role: ModeRole) -> usize {
-    match role {
-        ModeRole::ShortPeriod => 0,
-        ModeRole::PhugoidDivergent => 1,
-        ModeRole::PhugoidConvergent => 2,
-    }
-}
-
-const ROLES: [ModeRole; 3] = [
+pub(crate) const ROLES: [ModeRole; 3] = [
     ModeRole::ShortPeriod,
     ModeRole::PhugoidDivergent,
     ModeRole::PhugoidConvergent,
 ];
 
-/// Figs 6-1/6-6: every branch as a curve in the complex plane, the ends of the
-/// sweep marked; left all eigenvalues, right the phugoid zoom.
-fn root_locus(sweep: &ModalSweep, caption: &str, p: &ModalParametricParams, note: &str) -> Figure {
-    let panel = |title: &str, x: [f64; 2], y: [f64; 2], legend: Legend| {
-        let mut panel = Panel::new(title, "Real Axis", "Imaginary Axis")
-            .x_range(x[0], x[1])
-            .y_range(y[0], y[1])
-            .legend(legend);
-        let mut labelled = Vec::new();
-        for b in &sweep.branches {
-            let re: Vec<f64> = within(&b.eigenvalues.iter().map(|l| l.re).collect::<Vec<_>>(), x);
-            let im: Vec<f64> = within(&b.eigenvalues.iter().map(|l| l.im).collect::<Vec<_>>(), y);
-            let label = if labelled.contains(&b.role) {
-                ""
-            } else {
-                role_label(b.role)
-            };
-            labelled.push(b.role);
-            panel.push(Series::line(label, &re, &im).color(role_color(b.role)));
-        }
-        for (k, (marker, name)) in [
-            (Marker::Circle, p.intensity_min_pct),
-            (Marker::Cross, p.intensity_max_pct),
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            let at = |l: &[Complex]| if k == 0 { l[0] } else { l[l.len() - 1] };
-            // Markers outside the axes would be drawn on the frame: leave them out.
-            let inside: Vec<Complex> = sweep
-                .branches
-                .iter()
-                .map(|b| at(&b.eigenvalues))
-                .filter(|l| (x[0]..=x[1]).contains(&l.re) && (y[0]..=y[1]).contains(&l.im))
-                .collect();
-            let re: Vec<f64> = inside.iter().map(|l| l.re).collect();
-            let im: Vec<f64> = inside.iter().map(|l| l.im).collect();
-            panel.push(
-                Series::markers(
-                    format!("I = {} %", mavpc_render::tables::format_full(name)),
-                    &re,
-                    &im,
-                    marker,
-                )
-                .color(6),
-            );
-        }
-        panel
-    };
-    Figure::grid(
-        format!(
-            "{caption}, I from {} % to {} % (all eigenvalues on the left, phugoid zoom on the right)",
-            mavpc_render::tables::format_full(p.intensity_min_pct),
-            mavpc_render::tables::format_full(p.intensity_max_pct)
-        ),
-        2,
-        vec![
-            panel(
-                "All eigenvalues",
-                p.root_locus_real_axis,
-                p.root_locus_imaginary_axis,
-                Legend::UpperRight,
-            ),
-            panel(
-                "Phugoid eigenvalues",
-                p.phugoid_zoom_real_axis,
-                p.phugoid_zoom_imaginary_axis,
-                Legend::Hidden,
-            ),
-        ],
-    )
-    .with_footnote(note)
-}
-
-/// Figs 6-2 (one model: short period dashed, divergent phugoid solid,
-/// convergent phugoid dotted) and 6-7 (models compared: first solid, second
-/// dashed; modes by colour).
-fn damping_frequency(
-    sweeps: &[&ModalSweep],
+/// Figs 6-1…6-5 of the quadratic model and Figs 6-6…6-10 of the linear one
+/// (6-7…6-10 beside the quadratic model's curves).
+fn figures(
+    out: &mut Outputs,
+    [quadratic, linear]: [&ModalSweep; 2],
     names: ModelNames,
     p: &ModalParametricParams,
     note: &str,
-) -> Figure {
-    let mut damping = Panel::new("Damping ratio", "Turbulence Intensity (%)", "Damping Ratio")
-        .x_range(p.intensity_min_pct, p.intensity_max_pct)
-        .y_range(p.damping_axis[0], p.damping_axis[1])
-        .legend(Legend::LowerLeft);
-    let mut frequency = Panel::new(
-        "Natural frequency",
-        "Turbulence Intensity (%)",
-        "Frequency (rad/s)",
-    )
-    .x_range(p.intensity_min_pct, p.intensity_max_pct)
-    .y_range(p.frequency_axis_rad_s[0], p.frequency_axis_rad_s[1])
-    .legend(Legend::Hidden);
-    let comparison = sweeps.len() > 1;
-    for (k, sweep) in sweeps.iter().enumerate() {
-        for role in ROLES {
-            let b = sweep.branch(role);
-            let zeta: Vec<f64> = b.eigenvalues.iter().map(|&l| damping_ratio(l)).collect();
-            let omega: Vec<f64> = b
-                .eigenvalues
-                .iter()
-                .map(|&l| natural_frequency(l))
-                .collect();
-            // Models are told apart by line style (caption); the legend
-            // names the modes once.
-            let label = if k == 0 { role_label(role) } else { "" };
-            let style = |s: Series| {
-                let s = s.color(role_color(role));
-                match (comparison, k, role) {
-                    (true, 0, _) | (false, _, ModeRole::PhugoidDivergent) => s,
-                    (true, _, _) | (false, _, ModeRole::ShortPeriod) => s.dashed(),
-                    (false, _, ModeRole::PhugoidConvergent) => s.dotted(),
-                }
-            };
-            damping.push(style(Series::line(
-                label,
-                &sweep.intensity_pct,
-                &within(&zeta, p.damping_axis),
-            )));
-            frequency.push(style(Series::line(
-                label,
-                &sweep.intensity_pct,
-                &within(&omega, p.frequency_axis_rad_s),
-            )));
-        }
+) {
+    let parameterized = format!(
+        "Eigenvalues of the parameterized system ({})",
+        names.quadratic
+    );
+    out.figure(FIG_6_1, root_locus(quadratic, &parameterized, p, note));
+    let linearized = format!(
+        "Eigenvalues of the linearized parametric system ({})",
+        names.linear
+    );
+    out.figure(FIG_6_6, root_locus(linear, &linearized, p, note));
+    out.figure(FIG_6_2, damping_frequency(&[quadratic], names, p, note));
+    out.figure(
+        FIG_6_7,
+        damping_frequency(&[quadratic, linear], names, p, note),
+    );
+    for (single, comparison, role) in [
+        (FIG_6_3, FIG_6_8, ModeRole::ShortPeriod),
+        (FIG_6_4, FIG_6_9, ModeRole::PhugoidDivergent),
+        (FIG_6_5, FIG_6_10, ModeRole::PhugoidConvergent),
+    ] {
+        out.figure(single, shape_figure(&[quadratic], role, names, p, note));
+        out.figure(
+            comparison,
+            shape_figure(&[quadratic, linear], role, names, p, note),
+        );
     }
-    let caption = if comparison {
-        format!(
-            "Frequency and damping of modes of the quadratic ({}, solid) and linear ({}, dashed) parametric systems",
-            names.quadratic, names.linear
-        )
-    } else {
-        format!(
-            "Frequency and damping of modes of the parameterized system ({}; short period dashed, phugoid that \
-             becomes unstable solid, phugoid that becomes stable dotted)",
-            names.quadratic
-        )
-    };
-    Figure::grid(caption, 2, vec![damping, frequency]).with_footnote(note)
 }
 
-/// Magnitudes and continuous phases of u, α, q relative to θ along a branch.
-fn shape_curves(sweep: &ModalSweep, role: ModeRole) -> [(&'static str, Vec<f64>, Vec<f64>); 3] {
-    let b = sweep.branch(role);
-    let curve = |pick: fn(&ModeShape) -> RelativeComponent| {
-        let c: Vec<RelativeComponent> = b.shapes.iter().map(pick).collect();
-        let phases: Vec<f64> = c.iter().map(|x| x.phase_lead_deg).collect();
-        (
-            c.iter().map(|x| x.magnitude).collect::<Vec<_>>(),
-            display_phase(&phases),
-        )
-    };
-    let (u, a, q) = (curve(|s| s.u), curve(|s| s.alpha), curve(|s| s.q));
-    [("u", u.0, u.1), ("α", a.0, a.1), ("q", q.0, q.1)]
+/// The parameterized columns of Tables 6-1…6-4.
+fn nominal_tables(out: &mut Outputs, n: &NominalModes, note: &str) {
+    out.table(
+        TABLE_6_1_PARAMETERIZED,
+        nominal_table(TABLE_6_1_PARAMETERIZED, n, note),
+    );
+    out.table(
+        TABLE_6_2_PARAMETERIZED,
+        nominal_table(TABLE_6_2_PARAMETERIZED, n, note),
+    );
+    out.table(
+        TABLE_6_3_PARAMETERIZED,
+        nominal_table(TABLE_6_3_PARAMETERIZED, n, note),
+    );
+    out.table(
+        TABLE_6_4_PARAMETERIZED,
+        nominal_table(TABLE_6_4_PARAMETERIZED, n, note),
+    );
 }
 
-/// Figs 6-3…6-5 (one model: u solid, α dashed, q dotted) and 6-8…6-10 (two
-/// models: first solid, second dotted; components by colour).
-fn shape_figure(
-    sweeps: &[&ModalSweep],
-    role: ModeRole,
-    names: ModelNames,
-    p: &ModalParametricParams,
-    note: &str,
-) -> Figure {
-    let magnitude_axis = if role == ModeRole::ShortPeriod {
-        p.short_period_magnitude_axis
-    } else {
-        p.phugoid_magnitude_axis
-    };
-    // The legend goes where the curves leave room: the upper left of the
-    // phugoid magnitudes, the upper right of the short-period phases.
-    let (magnitude_legend, phase_legend) = if role == ModeRole::ShortPeriod {
-        (Legend::Hidden, Legend::UpperRight)
-    } else {
-        (Legend::UpperLeft, Legend::Hidden)
-    };
-    let mut magnitude = Panel::new(
-        "Relative magnitude",
-        "Turbulence Intensity (%)",
-        "Relative Magnitude",
-    )
-    .x_range(p.intensity_min_pct, p.intensity_max_pct)
-    .y_range(magnitude_axis[0], magnitude_axis[1])
-    .legend(magnitude_legend);
-    let mut phase = Panel::new(
-        "Relative phase",
-        "Turbulence Intensity (%)",
-        "Relative Phase (deg)",
-    )
-    .x_range(p.intensity_min_pct, p.intensity_max_pct)
-    .y_range(p.phase_axis_deg[0], p.phase_axis_deg[1])
-    .legend(phase_legend);
-    let comparison = sweeps.len() > 1;
-    for (k, sweep) in sweeps.iter().enumerate() {
-        for (c, (component, mags, phases)) in shape_curves(sweep, role).into_iter().enumerate() {
-            let label = if k == 0 {
-                format!("{component} component")
-            } else {
-                String::new()
-            };
-            let style = |s: Series| {
-                let s = s.color(c);
-                match (comparison, k, c) {
-                    (true, 0, _) | (false, _, 0) => s,
-                    (true, _, _) | (false, _, 2) => s.dotted(),
-                    (false, _, _) => s.dashed(),
-                }
-            };
-            magnitude.push(style(Series::line(
-                label.as_str(),
-                &sweep.intensity_pct,
-                &within(&mags, magnitude_axis),
-            )));
-            phase.push(style(Series::line(
-                label.as_str(),
-                &sweep.intensity_pct,
-                &within(&phases, p.phase_axis_deg),
-            )));
+/// The declaration of one of Tables 6-1…6-4 (parameterized column).
+fn nominal_output<R: NominalShapeRow>(id: TableId<R>) -> OutputSpec {
+    id.output(format!(
+        "{} of u, α, q relative to θ, {} mode, parameterized system",
+        if R::PHASE {
+            "phase leads"
+        } else {
+            "magnitudes"
+        },
+        if R::SHORT_PERIOD {
+            "short-period"
+        } else {
+            "phugoid"
         }
-    }
-    let mode = match role {
-        ModeRole::ShortPeriod => "short period mode",
-        ModeRole::PhugoidDivergent => "phugoid mode that becomes a divergent mode",
-        ModeRole::PhugoidConvergent => "phugoid mode that becomes a convergent mode",
-    };
-    let caption = if comparison {
-        format!(
-            "Relative magnitude and phase (lead) of states with respect to θ in the {mode} of the parameterized \
-             system (quadratic {} solid, linear {} dotted)",
-            names.quadratic, names.linear
-        )
+    ))
+}
+
+/// Tables 6-1…6-4, parameterized columns: u, α, q of the table's mode
+/// relative to θ.
+fn nominal_table<R: NominalShapeRow>(id: TableId<R>, n: &NominalModes, note: &str) -> Table {
+    let mode = if R::SHORT_PERIOD {
+        &n.short_period
     } else {
-        format!(
-            "Relative magnitude and phase (lead) of states with respect to θ in the {mode} of the parameterized \
-             system ({}; u component solid, α component dashed, q component dotted)",
-            names.quadratic
-        )
+        &n.phugoid
     };
-    Figure::grid(caption, 2, vec![magnitude, phase]).with_footnote(note)
-}
-
-/// Values outside `range` become NaN, which breaks the line: the renderer
-/// would otherwise draw them along the frame.
-fn within(values: &[f64], range: [f64; 2]) -> Vec<f64> {
-    values
-        .iter()
-        .map(|&v| {
-            if (range[0]..=range[1]).contains(&v) {
-                v
-            } else {
-                f64::NAN
-            }
-        })
-        .collect()
-}
-
-/// A phase series for plotting: continuous along I ([`unwrap_phase_deg`]),
-/// shifted by whole turns so that its median lies in [−90°, 270°) — the
-/// dissertation's 0…200° axes then show a mode slightly below 0° (the
-/// linear model's phugoid α at small I) as negative rather than near 360°.
-fn display_phase(phases_deg: &[f64]) -> Vec<f64> {
-    let unwrapped = unwrap_phase_deg(phases_deg);
-    let mut sorted = unwrapped.clone();
-    sorted.sort_by(f64::total_cmp);
-    let median = sorted.get(sorted.len() / 2).copied().unwrap_or(0.0);
-    let turns = ((median + 90.0) / 360.0).floor();
-    unwrapped.iter().map(|p| p - 360.0 * turns).collect()
-}
-
-/// Tables 6-1…6-4, parameterized columns.
-fn nominal_table(n: &NominalModes, short_period: bool, phase: bool, note: &str) -> Table {
-    let (mode, name) = if short_period {
-        (&n.short_period, "short_period")
-    } else {
-        (&n.phugoid, "phugoid")
-    };
-    let column = format!("parameterized_{name}{}", if phase { "_deg" } else { "" });
     let caption = format!(
         "{} relative to θ for the {} mode of the parameterized system ({} at I = {} %)",
-        if phase {
+        if R::PHASE {
             "Phase lead of states"
         } else {
             "Magnitudes of state fluctuations"
         },
-        if short_period {
+        if R::SHORT_PERIOD {
             "short period"
         } else {
             "phugoid"
         },
         n.equation,
-        mavpc_render::tables::format_full(n.turbulence_intensity_pct)
+        format_full(n.turbulence_intensity_pct)
     );
-    let mut t = Table::new(caption, &["state", column.as_str()])
-        .with_precision(&column, Precision::Significant(4))
+    let s = mode.shape;
+    let rows: Vec<R> = [("u", s.u), ("alpha", s.alpha), ("q", s.q)]
+        .into_iter()
+        .map(|(state, c)| {
+            let value = if R::PHASE {
+                c.phase_lead_deg
+            } else {
+                c.magnitude
+            };
+            R::new(state.to_owned(), value)
+        })
+        .collect();
+    let value_column = columns_of::<R>()[1];
+    id.table(caption, &rows)
+        .with_precision(value_column, Precision::Significant(4))
         .note(note)
-        .note(if phase {
+        .note(if R::PHASE {
             "Phase lead arg(x/θ) in degrees, in [0, 360), of the mode's member with Im λ > 0."
         } else {
             "|x/θ|: u in (m/s)/rad, α in rad/rad, q in (rad/s)/rad."
-        });
-    let s = mode.shape;
-    for (state, c) in [("u", s.u), ("alpha", s.alpha), ("q", s.q)] {
-        let value = if phase { c.phase_lead_deg } else { c.magnitude };
-        t.push(vec![state.into(), value.into()]);
-    }
-    t
+        })
 }
 
 fn split_table(
@@ -656,38 +545,47 @@ fn split_table(
     p: &ModalParametricParams,
     note: &str,
 ) -> Table {
-    let mut t = Table::new(
-        "Turbulence intensity at which the phugoid splits into two real roots (one convergent, one divergent)",
-        &[
-            "model",
-            "phugoid_split_intensity_pct",
-            "double_root_per_s",
-            "within_plotted_range",
-        ],
-    )
-    .with_precision("phugoid_split_intensity_pct", Precision::Decimals(4))
-    .with_precision("double_root_per_s", Precision::Significant(5))
-    .note(note)
-    .note(format!(
-        "Bisection on the phugoid pair's discriminant (λa − λb)² to 1e-12 %, bracketed in steps of {} % up to {} %; \
-         empty: no split up to that intensity.",
-        mavpc_render::tables::format_full(p.intensity_step_pct),
-        mavpc_render::tables::format_full(p.split_search_max_pct)
-    ));
-    for (m, s) in splits {
-        let within = s.map(|s| s.intensity_pct <= p.intensity_max_pct);
-        t.push(vec![
-            m.equation.as_str().into(),
-            s.map(|s| s.intensity_pct).into(),
-            s.map(|s| s.double_root_per_s).into(),
-            match within {
-                Some(true) => "yes".into(),
-                Some(false) => "no".into(),
-                None => Cell::Missing,
-            },
-        ]);
-    }
-    t
+    let rows: Vec<PhugoidSplitRow> = splits
+        .iter()
+        .map(|(m, s)| PhugoidSplitRow {
+            model: m.equation.clone(),
+            phugoid_split_intensity_pct: s.map(|s| s.intensity_pct),
+            double_root_per_s: s.map(|s| s.double_root_per_s),
+            within_plotted_range: s.map(|s| {
+                if s.intensity_pct <= p.intensity_max_pct {
+                    "yes".to_owned()
+                } else {
+                    "no".to_owned()
+                }
+            }),
+        })
+        .collect();
+    PHUGOID_SPLIT
+        .table(
+            "Turbulence intensity at which the phugoid splits into two real roots (one convergent, one divergent)",
+            &rows,
+        )
+        .with_precision("phugoid_split_intensity_pct", Precision::Decimals(4))
+        .with_precision("double_root_per_s", Precision::Significant(5))
+        .note(note)
+        .note(format!(
+            "Bisection on the phugoid pair's discriminant (λa − λb)² to 1e-12 %, bracketed in steps of {} % up to {} %; \
+             empty: no split up to that intensity.",
+            format_full(p.intensity_step_pct),
+            format_full(p.split_search_max_pct)
+        ))
+}
+
+/// The grid point nearest the nominal intensity.
+fn nearest_index(grid: &[f64], intensity_pct: f64) -> usize {
+    grid.iter()
+        .enumerate()
+        .min_by(|a, b| {
+            (a.1 - intensity_pct)
+                .abs()
+                .total_cmp(&(b.1 - intensity_pct).abs())
+        })
+        .map_or(0, |(k, _)| k)
 }
 
 /// Eigenvalues, damping and frequency of every tracked branch at the first,
@@ -697,49 +595,34 @@ fn modes_table(
     p: &ModalParametricParams,
     note: &str,
 ) -> Table {
-    let mut t = Table::new(
-        "Longitudinal modes of the parametric models at selected turbulence intensities",
-        &[
-            "model",
-            "turbulence_intensity_pct",
-            "mode",
-            "eigenvalue_real_per_s",
-            "eigenvalue_imag_rad_s",
-            "damping_ratio",
-            "natural_frequency_rad_s",
-        ],
-    )
-    .with_all_precision(Precision::Significant(5))
-    .with_precision("model", Precision::Plain)
-    .with_precision("mode", Precision::Plain)
-    .with_precision("turbulence_intensity_pct", Precision::Plain)
-    .note(note)
-    .note("Short period: the member with Im λ > 0 at the start of the sweep; branches tracked continuously in I.");
+    let mut rows = Vec::new();
     for (m, sweep) in sweeps {
         let grid = &sweep.intensity_pct;
-        let nominal = grid
-            .iter()
-            .enumerate()
-            .min_by(|a, b| {
-                (a.1 - p.nominal_intensity_pct)
-                    .abs()
-                    .total_cmp(&(b.1 - p.nominal_intensity_pct).abs())
-            })
-            .map_or(0, |(k, _)| k);
+        let nominal = nearest_index(grid, p.nominal_intensity_pct);
         for k in [0, nominal, grid.len() - 1] {
             for role in ROLES {
                 let l = sweep.branch(role).eigenvalues[k];
-                t.push(vec![
-                    m.equation.as_str().into(),
-                    grid[k].into(),
-                    role_label(role).into(),
-                    l.re.into(),
-                    l.im.into(),
-                    damping_ratio(l).into(),
-                    natural_frequency(l).into(),
-                ]);
+                rows.push(ParametricModeRow {
+                    model: m.equation.clone(),
+                    turbulence_intensity_pct: grid[k],
+                    mode: role_label(role).to_owned(),
+                    eigenvalue_real_per_s: l.re,
+                    eigenvalue_imag_rad_s: l.im,
+                    damping_ratio: damping_ratio(l),
+                    natural_frequency_rad_s: natural_frequency(l),
+                });
             }
         }
     }
-    t
+    PARAMETRIC_MODES
+        .table(
+            "Longitudinal modes of the parametric models at selected turbulence intensities",
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(5))
+        .with_precision("model", Precision::Plain)
+        .with_precision("mode", Precision::Plain)
+        .with_precision("turbulence_intensity_pct", Precision::Plain)
+        .note(note)
+        .note("Short period: the member with Im λ > 0 at the start of the sweep; branches tracked continuously in I.")
 }
