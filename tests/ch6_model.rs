@@ -15,7 +15,14 @@
 mod common;
 
 use common::copy_dir;
-use mavpc_engine::{Engine, Pipeline, RunOptions, SilentReporter};
+use mavpc_engine::{Engine, FigureId, ModelId, Pipeline, RunOptions, SilentReporter};
+use mavpc_steps_ch6::avl_scaling::{EQ_6_38, EQ_6_38_TEX};
+use mavpc_steps_ch6::equation::DocumentId;
+use mavpc_steps_ch6::linearize::{EQ_6_40, EQ_6_40_TEX};
+use mavpc_steps_ch6::modal_parametric::{
+    FIGURES, FIG_6_9, PARAMETRIC_MODES, PHUGOID_SPLIT, TABLE_6_1_PARAMETERIZED,
+    TABLE_6_2_PARAMETERIZED, TABLE_6_3_PARAMETERIZED, TABLE_6_4_PARAMETERIZED,
+};
 use mavpc_yaml::JsonImage;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -46,14 +53,13 @@ impl Project {
         Self { dir }
     }
 
-    fn json(&self, path: &str) -> Value {
-        serde_json::from_slice(&std::fs::read(self.dir.join(path)).unwrap()).unwrap()
+    fn model(&self, id: ModelId) -> Value {
+        serde_json::from_slice(&self.bytes(&model_path(id))).unwrap()
     }
 
     /// A published CSV table as rows of cells (header first).
     fn csv(&self, id: &str) -> Vec<Vec<String>> {
-        let text =
-            std::fs::read_to_string(self.dir.join(format!("results/tables/{id}.csv"))).unwrap();
+        let text = String::from_utf8(self.bytes(&table_path(id))).unwrap();
         text.lines()
             .map(|l| l.split(',').map(str::to_owned).collect())
             .collect()
@@ -62,6 +68,22 @@ impl Project {
     fn bytes(&self, path: &str) -> Vec<u8> {
         std::fs::read(self.dir.join(path)).unwrap()
     }
+}
+
+fn model_path(id: ModelId) -> String {
+    format!("results/models/{}.json", id.id())
+}
+
+fn table_path(id: &str) -> String {
+    format!("results/tables/{id}.csv")
+}
+
+fn figure_path(id: FigureId, extension: &str) -> String {
+    format!("paper_figures/{}.{extension}", id.id())
+}
+
+fn document_path(id: DocumentId) -> String {
+    format!("results/{}", id.path())
 }
 
 impl Drop for Project {
@@ -105,8 +127,8 @@ const PARAMETRIC: [(usize, usize); 6] = [(0, 0), (0, 1), (1, 0), (1, 1), (2, 0),
 #[test]
 fn chapter_6_models_and_modes() {
     let project = Project::run("models");
-    let q = project.json("results/models/eq_6_38.json");
-    let l = project.json("results/models/eq_6_40.json");
+    let q = project.model(EQ_6_38);
+    let l = project.model(EQ_6_40);
     assert_eq!(q["states"], serde_json::json!(["u", "w", "q", "theta"]));
     assert_eq!(q["inputs"], serde_json::json!(["delta_e"]));
     assert_eq!(q["parameter"]["reference"], 0.0);
@@ -168,7 +190,7 @@ fn chapter_6_models_and_modes() {
 
     // Phugoid split: 7.35 ± 0.05 % (notes' acceptance tolerance; 7.346 with the
     // printed coefficients) and 13.10 % for the linear model.
-    let split = project.csv("ch6_phugoid_split");
+    let split = project.csv(PHUGOID_SPLIT.id());
     assert_eq!(split[0][1], "phugoid_split_intensity_pct");
     let quadratic_split: f64 = split[1][1].parse().unwrap();
     let linear_split: f64 = split[2][1].parse().unwrap();
@@ -181,10 +203,10 @@ fn chapter_6_models_and_modes() {
     // magnitudes within 1 %, phases within 0.5° (phugoid α phase, whose
     // magnitude is 0.004, within 0.5° of the notes' 8.691 instead of 8.655).
     for (id, published_id, tolerance, relative) in [
-        ("ch6_table_6_1_parameterized", "table_6_1", 0.01, true),
-        ("ch6_table_6_2_parameterized", "table_6_2", 0.5, false),
-        ("ch6_table_6_3_parameterized", "table_6_3", 0.01, true),
-        ("ch6_table_6_4_parameterized", "table_6_4", 0.5, false),
+        (TABLE_6_1_PARAMETERIZED.id(), "table_6_1", 0.01, true),
+        (TABLE_6_2_PARAMETERIZED.id(), "table_6_2", 0.5, false),
+        (TABLE_6_3_PARAMETERIZED.id(), "table_6_3", 0.01, true),
+        (TABLE_6_4_PARAMETERIZED.id(), "table_6_4", 0.5, false),
     ] {
         let ours = project.csv(id);
         let theirs = published(published_id);
@@ -207,14 +229,12 @@ fn chapter_6_models_and_modes() {
     }
 
     // Every figure is published; the LaTeX renderings exist.
-    for k in 1..=10 {
-        assert!(!project
-            .bytes(&format!("paper_figures/fig_6_{k}.png"))
-            .is_empty());
+    for figure in FIGURES {
+        assert!(!project.bytes(&figure_path(figure, "png")).is_empty());
     }
-    let tex = String::from_utf8(project.bytes("results/models/eq_6_38.tex")).unwrap();
+    let tex = String::from_utf8(project.bytes(&document_path(EQ_6_38_TEX))).unwrap();
     assert!(tex.contains("\\begin{equation}") && tex.contains("I^{2}"));
-    let tex = String::from_utf8(project.bytes("results/models/eq_6_40.tex")).unwrap();
+    let tex = String::from_utf8(project.bytes(&document_path(EQ_6_40_TEX))).unwrap();
     assert!(tex.contains("\\tilde{I}") && !tex.contains("I}^{2}"));
 }
 
@@ -222,12 +242,12 @@ fn chapter_6_models_and_modes() {
 fn chapter_6_outputs_are_deterministic() {
     let (a, b) = (Project::run("det-a"), Project::run("det-b"));
     for path in [
-        "results/models/eq_6_38.json",
-        "results/models/eq_6_40.json",
-        "results/tables/ch6_phugoid_split.csv",
-        "results/tables/ch6_parametric_modes.csv",
-        "paper_figures/fig_6_9.svg",
+        model_path(EQ_6_38),
+        model_path(EQ_6_40),
+        table_path(PHUGOID_SPLIT.id()),
+        table_path(PARAMETRIC_MODES.id()),
+        figure_path(FIG_6_9, "svg"),
     ] {
-        assert_eq!(a.bytes(path), b.bytes(path), "{path}");
+        assert_eq!(a.bytes(&path), b.bytes(&path), "{path}");
     }
 }
