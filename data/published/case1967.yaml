@@ -351,3 +351,79 @@ entries:
     title: Averaging circuits (running mean and variance)
     location: Fig 20, Appendix D
     content: diagram
+
+# Errata: where the printed value above is wrong, the correction the report compares
+# against and the evidence for it (format: README.md). The entries keep the printed value.
+errata:
+  - id: EC.1
+    entry: case1967_prose_lateral_roots
+    item: "a1_dutch_roll_real"
+    printed: "-0.00815"
+    corrected: "-0.0095"
+    evidence: >-
+      The report's own printed quartic (10k1)⁴ + 3.35(10k1)³ + 2.84(10k1)² + 7.01(10k1) + 0.0513 = 0 has
+      the roots −0.00073, −0.3153 and −0.00949 ± 0.1486i, not −0.00815 ± 0.148i; Table I gives −0.00959
+      ± 0.1486i. No single Table I digit change gives −0.00815, while replacing the quartic's 2.84 by
+      2.74 reproduces every printed root (−0.318, −0.00813 ± 0.148i, −0.00073): a slip in the root
+      extraction, not in the data.
+
+  - id: EC.1a
+    entry: case1967_table_2
+    item: "dutch_roll, t_half: aircraft_1_asec"
+    printed: "84.8"
+    corrected: "73.0"
+    evidence: >-
+      Follows the printed root −0.00815 (ln 2/0.00815 = 85.0 asec) that the printed quartic contradicts
+      (EC.1); the quartic's −0.00949 gives ln 2/0.00949 = 73.0 asec.
+
+  - id: EC.1b
+    entry: case1967_table_2
+    item: "dutch_roll, t_half: aircraft_1_s"
+    printed: "22.2"
+    corrected: "19.1"
+    evidence: >-
+      EC.1a in seconds: 73.0 asec × t* (0.262 s) = 19.1 s.
+
+  - id: EC.2
+    entry: case1967_table_4
+    item: "sigma_p_g: aircraft_1"
+    printed: "0.100"
+    corrected: "0.036"
+    evidence: >-
+      The printed filter F_y, calibrated (Appendix C) to σ_pg = 6.94 k0σ̂, gives 6.94 × 0.130 × 0.04 =
+      0.0361; the printed 0.100 is 6.94 × √k0m × σ̂ = 6.94 × 0.361 × 0.04, with √k0m printed in the same
+      table. Which level the analog computer ran is not recoverable (factor 2.8), so case1967_runs
+      simulates both (`pg_levels`).
+
+  - id: EC.2a
+    entry: case1967_table_4
+    item: "sigma_p_g: aircraft_2"
+    printed: "0.076"
+    corrected: "0.0208"
+    evidence: >-
+      As EC.2: 6.94 × 0.075 × 0.04 = 0.0208 from the filter; the printed 0.076 is 6.94 × 0.274 × 0.04
+      (factor 3.7).
+
+  - id: EC.2b
+    entry: case1967_table_4
+    item: "[100 sigma_p_g] volts: aircraft_1"
+    printed: "10.0"
+    corrected: "3.61"
+    evidence: >-
+      The voltage is 100 × σ_pg, so it inherits EC.2: 100 × 0.0361 = 3.61 V.
+
+  - id: EC.2c
+    entry: case1967_table_4
+    item: "[100 sigma_p_g] volts: aircraft_2"
+    printed: "7.60"
+    corrected: "2.08"
+    evidence: >-
+      The voltage is 100 × σ_pg, so it inherits EC.2a: 100 × 0.0208 = 2.08 V.
+
+  - id: EC.3
+    entry: case1967_table_4
+    item: "[100 sigma_alpha_g_dot] volts: aircraft_2"
+    printed: "3.60"
+    corrected: "3.66"
+    evidence: >-
+      The voltage is 100 × σ_α̇g, and the same column prints σ_α̇g = 0.0366 (= 12.2 × 0.075 × 0.04).

@@ -553,3 +553,97 @@ entries:
       strongly quadratic with the maximum lift occurring for turbulence between 2% and 3%, while
       the pitch moment is linear with the nose-down moment being reduced as the turbulence
       increases".
+
+# Errata: where the printed value above is wrong, the correction the report compares
+# against and the evidence for it (format: README.md). The entries keep the printed value.
+errata:
+  - id: E4.1
+    entry: table_4_6
+    item: "Mean: lift_curve_slope_N_per_deg"
+    printed: "0.5134"
+    corrected: "0.5314"
+    evidence: >-
+      Transposed digits. The four slopes printed in the same table (0.5210, 0.5439, 0.5111, 0.5496)
+      average to 0.53140, and Table 4-7 uses 0.531 for the same configuration. The σ = 0.0183 printed
+      beside it is their sample standard deviation (the population value would be 0.0159).
+
+  - id: E4.2
+    entry: table_4_13
+    item: "a*td: CL"
+    printed: "4.44e-5"
+    corrected: "4.44e-4"
+    evidence: >-
+      Exponent typo in the natural sweep model. Two entries of the coded Table 4-14 depend on it: the
+      coded α–θ̇ term 4.44e-2 is h_α·h_θ̇·b = 100·b, and the coded α term 0.627 = 10·(0.0723 +
+      15·(−3.06e-4) + 10·(−5.85e-5) − 10·b) needs b = 4.44e-4 (b = 4.44e-5 would give 0.667). The same
+      term of the dihedral model is 5.37e-4. The regression on the reconstructed data returns 4.44e-4.
+
+  - id: E4.3
+    entry: table_4_14
+    item: "td: CM"
+    printed: "-1.23e-3"
+    corrected: "-1.23e-2"
+    evidence: >-
+      Exponent typo in the coded sweep model. From the natural Table 4-13, the coded θ̇ term is
+      h_θ̇·(b_θ̇ + c_α̇·b_α̇θ̇) = 10·(−5.80e-3 + 10·4.57e-4) = −1.230e-2, the same mantissa. The natural
+      θ̇ value is confirmed by the coded intercept (−0.114); the alternative natural value that would
+      give −1.23e-3 shifts the intercept to −0.125.
+
+  - id: E4.4
+    entry: table_4_16
+    item: "G: CL"
+    printed: "-1.28e-2"
+    corrected: "1.28e-2"
+    evidence: >-
+      Sign typo in the coded dihedral model: the natural Table 4-15 gives h_Γ·b_Γ = 5·2.56e-3 =
+      +1.28e-2, and the coded intercept 0.727 requires the positive natural Γ term (−Γ would give
+      0.701).
+
+  - id: E4.5
+    entry: eq_4_11
+    item: "x_np_swept_m"
+    printed: "0.0610"
+    corrected: "0.0609"
+    evidence: >-
+      Rounding: the equation's own numbers give 0.0402/0.660 = 0.06091 m.
+
+  - id: E4.6
+    entry: eq_4_12
+    item: "delta_x_np_m"
+    printed: "0.0145"
+    corrected: "0.0144"
+    evidence: >-
+      Inherits E4.5: 0.06091 − 0.04652 = 0.01439 m, so the prose's "1.5 cm" is 1.4 cm.
+
+  - id: E4.6b
+    entry: eq_4_12
+    item: "delta_x_np_prose_cm"
+    printed: "1.5"
+    corrected: "1.4"
+    evidence: >-
+      The prose rounds the printed 0.0145 m; the unrounded shift is 0.01439 m = 1.4 cm (E4.6).
+
+  - id: E4.7
+    entry: prose_4_geometry
+    item: "aspect_ratio"
+    printed: "0.8"
+    corrected: "3.2"
+    evidence: >-
+      0.8 m is the span: b²/S = 0.8²/0.2 = 3.2. The measured Lα = 0.531 N/deg at q·S = 8.44 N is CLα =
+      3.61 /rad, close to the Helmbold estimate for AR = 3.2 (3.48 /rad), not for AR = 0.8.
+
+  - id: E4.8
+    entry: prose_4_percentages
+    item: "lift_alpha_turbulence_swept_pct"
+    printed: "2.8"
+    corrected: "2.9"
+    evidence: >-
+      From the printed means of Table 4-7, (0.679 − 0.660)/0.660 = 2.88 %, which rounds to 2.9 %.
+
+  - id: E4.9
+    entry: prose_4_percentages
+    item: "mx_beta_turbulence_unswept_pct"
+    printed: "32"
+    corrected: "33"
+    evidence: >-
+      From the printed means of Table 4-10, (0.0432 − 0.0326)/0.0326 = 32.5 %, i.e. 33 %.

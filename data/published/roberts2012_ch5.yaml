@@ -1,7 +1,8 @@
 # Roberts (2012), Chapter 5 "Polynomial Chaos Theory" (pp. 76-97): published items for comparison only.
 # Transcribed as printed (OCR seed). The chapter's equations (Eq 5-1 ... 5-27) are symbolic and carry no
 # printed numerical values; the checkable numbers are Table 5-1, the prose of Sec. 5.4.2.3 and the six
-# example figures. Figures 5-1 ... 5-6 show "an example system" that the text does not identify further.
+# example figures. Eq 5-17 and Eq 5-26 are listed (kind `formula`, not transcribed) because the errata
+# at the end correct them. Figures 5-1 ... 5-6 show "an example system" that the text does not identify further.
 # Figures: `range` is [first, last] tick label legible in the OCR; OCR joins words at line breaks in
 # captions and splits axis labels, both repaired (noted per entry).
 source: roberts2012
@@ -141,3 +142,44 @@ entries:
     notes: >-
       Ticks x 0 0.2 ... 1.4; y -1 -0.5 0 0.5 1 1.5. Y label split by the OCR ("The", "ta (", "deg)").
       Caption words joined in the OCR ("expandedsystem"), repaired.
+
+  - id: eq_5_17
+    kind: formula
+    title: Galerkin projection of the expanded system
+    location: Eq 5-17
+    notes: Symbolic; listed as the subject of erratum E5.1 (its denominator).
+
+  - id: eq_5_26
+    kind: formula
+    title: Variance of a state from its expansion coefficients
+    location: Eq 5-26
+    notes: Symbolic; listed as the subject of erratum E5.2.
+
+# Errata: where the printed value above is wrong, the correction the report compares
+# against and the evidence for it (format: README.md). The entries keep the printed value.
+errata:
+  - id: E5.1
+    entry: eq_5_17
+    item: "Galerkin denominator"
+    kind: text
+    printed: "⟨(Δ)²⟩"
+    corrected: "⟨φ_k²⟩"
+    evidence: >-
+      Galerkin projection onto φ_k divides by the norm of the test function φ_k, not by the second
+      moment of the random parameter. For probabilists' Hermite polynomials the two coincide for k ≤ 1
+      (⟨ξ²⟩ = ⟨φ_0²⟩ = ⟨φ_1²⟩ = 1), so for a model linear in the intensity the printed form is harmless;
+      with physicists' Hermite polynomials (⟨Δ²⟩ = 1/2) it doubles every expanded eigenvalue, which Fig
+      6-13 (expanded eigenvalues on top of the parametric loci) rules out.
+
+  - id: E5.2
+    entry: eq_5_26
+    item: "variance of a state"
+    kind: text
+    printed: "E[x²] = Σ x_i²"
+    corrected: "Var x = Σ_{k≥1} x_k²⟨φ_k²⟩"
+    evidence: >-
+      Σ x_i² is the second moment only for an orthonormal basis. With the monic Hermite basis He_k that
+      Chapter 5 writes down, ⟨He_k²⟩ = k!, and the printed rule misstates single 3σ values by up to 30 %
+      (the θ bound of the Eq 6-41 example at 10 s) while changing the plotted envelopes by ≤ 0.5 %. The
+      Section 6.5.5 statement that the variance of θ is the sum of the squares of states 20–24 inherits
+      the slip.

@@ -878,3 +878,18 @@ entries:
       The list of figures titles it "Effect of turbulence intensity distribution on phugoid modes".
       Five stable phugoid modes (σ = 2 %). Caption words joined by the OCR ("phugoidmodes"),
       repaired.
+
+# Errata: where the printed value above is wrong, the correction the report compares
+# against and the evidence for it (format: README.md). The entries keep the printed value.
+errata:
+  - id: E6.1
+    entry: eq_6_40
+    item: "B(3,1)"
+    printed: "13.7980"
+    corrected: "3.798"
+    evidence: >-
+      Spurious leading digit. The elevator column does not depend on the intensity, so linearizing Eq
+      6-38 cannot change it: Eq 6-36 prints 3.798, Eq 6-38 prints 3.7980 and the longitudinal block of
+      Eq 8-2, otherwise identical digit for digit to Eq 6-40, prints 3.798. The Eq 8-9 LQR gains are
+      reproduced to four figures with 3.798 (and the Chapter 8 lateral sign fix) and miss by up to 350 %
+      with 13.798.

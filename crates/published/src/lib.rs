@@ -4,6 +4,9 @@
 //!
 //! Read only by the report and by `mavpc reconstruct-data`; the pipeline's
 //! computations never see published numbers.
+mod errata;
+
+pub use errata::{Erratum, ErratumKind};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -13,6 +16,9 @@ use std::path::Path;
 pub struct PublishedDocument {
     pub source: String,
     pub entries: Vec<PublishedEntry>,
+    /// Where the printed values of these entries are wrong, with the evidence.
+    #[serde(default)]
+    pub errata: Vec<Erratum>,
 }
 
 /// One table, value list or figure (fields not used by a kind are empty).
@@ -82,27 +88,44 @@ pub struct FigureAxis {
 }
 
 impl PublishedDocument {
-    /// Parse a YAML document.
-    pub fn from_yaml_str(text: &str) -> Result<Self, PublishedError> {
-        mavpc_yaml::from_str(text).map_err(|e| PublishedError::Parse {
-            what: "published values (YAML)".into(),
+    /// Parses a YAML document and checks its errata; `file` names it in errors.
+    pub fn parse(file: &str, text: &str) -> Result<Self, PublishedError> {
+        let document: Self = mavpc_yaml::from_str(text).map_err(|e| PublishedError::Parse {
+            what: file.to_owned(),
             message: e.to_string(),
-        })
+        })?;
+        errata::check(file, &document)?;
+        Ok(document)
     }
 
-    /// Load a YAML file.
+    /// Parses a YAML document given as text (errors name it "published values (YAML)").
+    pub fn from_yaml_str(text: &str) -> Result<Self, PublishedError> {
+        Self::parse("published values (YAML)", text)
+    }
+
+    /// Loads a YAML file.
     pub fn load(path: &Path) -> Result<Self, PublishedError> {
         let text = std::fs::read_to_string(path).map_err(|e| PublishedError::Io {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
-        Self::from_yaml_str(&text).map_err(|e| match e {
-            PublishedError::Parse { message, .. } => PublishedError::Parse {
-                what: path.display().to_string(),
-                message,
-            },
-            other => other,
-        })
+        Self::parse(&path.display().to_string(), &text)
+    }
+
+    /// Parses the documents read together, (file name, text) each, and checks
+    /// what spans them: no two errata share an id.
+    pub fn parse_all<'t>(
+        files: impl IntoIterator<Item = (&'t str, &'t str)>,
+    ) -> Result<Vec<Self>, PublishedError> {
+        let mut ids = BTreeMap::new();
+        files
+            .into_iter()
+            .map(|(file, text)| {
+                let document = Self::parse(file, text)?;
+                errata::check_unique_ids(file, &document.errata, &mut ids)?;
+                Ok(document)
+            })
+            .collect()
     }
 
     /// The entry with id `id`.
@@ -127,6 +150,13 @@ pub enum PublishedError {
     MissingField { id: String, what: String },
     #[error("published entry `{id}`: cannot read `{text}` as a number")]
     BadNumber { id: String, text: String },
+    #[error("{file}: erratum `{id}`, field `{field}`: {message}")]
+    Erratum {
+        file: String,
+        id: String,
+        field: &'static str,
+        message: String,
+    },
 }
 
 /// Parse a printed number ("6.60e-1", "0.0183", "12.18", "5%").
@@ -199,6 +229,64 @@ impl PublishedEntry {
             .flatten()
             .map(|c| parse_printed(&self.id, c))
             .collect()
+    }
+
+    /// The printed text of `item`, named as the report's comparisons name it:
+    /// `label: column` for a table cell (the label is the row's leading cells
+    /// joined by ", "), a value's name, `symbol(row,column)` for a matrix entry
+    /// (1-based numbers, or state and input names). None for the kinds whose
+    /// items are not transcribed one by one (figures, formulas).
+    pub fn printed_item(&self, item: &str) -> Result<Option<&str>, PublishedError> {
+        match self.kind.as_str() {
+            "table" => {
+                let (label, column) = item
+                    .rsplit_once(": ")
+                    .ok_or_else(|| self.missing(format!("cell `{item}` (`label: column`)")))?;
+                self.cell(self.row_led_by(label)?, column).map(Some)
+            }
+            "values" => self
+                .values
+                .get(item)
+                .map(|v| Some(v.printed.as_str()))
+                .ok_or_else(|| self.missing(format!("value `{item}`"))),
+            "matrices" => self.matrix_item(item).map(Some),
+            _ => Ok(None),
+        }
+    }
+
+    /// Index of the row whose leading cells, joined by ", ", read `label`.
+    fn row_led_by(&self, label: &str) -> Result<usize, PublishedError> {
+        self.rows
+            .iter()
+            .position(|row| {
+                let mut leading = String::new();
+                row.iter().map_while(Option::as_deref).any(|cell| {
+                    if !leading.is_empty() {
+                        leading.push_str(", ");
+                    }
+                    leading.push_str(cell);
+                    leading == label
+                })
+            })
+            .ok_or_else(|| self.missing(format!("row `{label}`")))
+    }
+
+    /// The printed entry `symbol(row,column)` of a matrix.
+    fn matrix_item(&self, item: &str) -> Result<&str, PublishedError> {
+        let index = |name: &str| match name.parse::<usize>() {
+            Ok(n) => n.checked_sub(1),
+            Err(_) => (self.states.iter().position(|s| s == name))
+                .or_else(|| self.inputs.iter().position(|s| s == name)),
+        };
+        item.strip_suffix(')')
+            .and_then(|i| i.split_once('('))
+            .and_then(|(symbol, indices)| {
+                let (row, column) = indices.split_once(',')?;
+                let matrix = self.matrices.get(symbol)?;
+                matrix.get(index(row)?)?.get(index(column)?)
+            })
+            .map(String::as_str)
+            .ok_or_else(|| self.missing(format!("matrix entry `{item}`")))
     }
 
     /// A printed scalar value.
