@@ -61,14 +61,12 @@ impl Step for Report {
     }
 
     fn run(_: &ReportParams, inputs: &Inputs, _: &StepContext) -> anyhow::Result<Outputs> {
-        let documents = inputs
-            .files("published")
+        let files = inputs.files("published");
+        let texts = files
             .iter()
-            .map(|f| {
-                PublishedDocument::from_yaml_str(f.text()?)
-                    .map_err(|e| anyhow::anyhow!("{}: {e}", f.path))
-            })
+            .map(|f| Ok((f.path.as_str(), f.text()?)))
             .collect::<anyhow::Result<Vec<_>>>()?;
+        let documents = PublishedDocument::parse_all(texts)?;
         let artifacts = inputs.artifacts("artifacts");
         let ctx = Context::new(&artifacts, &documents);
         let mut entries: Vec<&PublishedEntry> = ctx.published_entries().collect();
@@ -141,6 +139,13 @@ entries:
     rows:
       - ['0', '0.5210']
       - ['Mean', '0.5134']
+errata:
+  - id: E4.1
+    entry: table_4_6
+    item: 'Mean: lift_curve_slope_N_per_deg'
+    printed: '0.5134'
+    corrected: '0.5314'
+    evidence: Transposed digits.
 ";
 
     fn artifact(slope: f64, mean: f64) -> UpstreamArtifact {

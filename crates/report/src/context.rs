@@ -2,9 +2,8 @@
 //! errata — and the comparison primitives entries are built from.
 
 use crate::comparison::{check, Printed, Tolerance};
-use crate::errata::{self, Erratum};
 use mavpc_engine::{ArtifactName, TableId, UpstreamArtifact, ValueId};
-use mavpc_published::{PublishedDocument, PublishedEntry};
+use mavpc_published::{Erratum, ErratumKind, PublishedDocument, PublishedEntry};
 use mavpc_render::tables::{Cell, Table};
 use serde::de::DeserializeOwned;
 use std::collections::BTreeMap;
@@ -21,7 +20,8 @@ pub struct Comparison {
     pub printed: Printed,
     /// The value compared against when an erratum corrects the printed one.
     pub corrected: Option<Printed>,
-    pub erratum: Option<&'static str>,
+    /// The id of that erratum.
+    pub erratum: Option<String>,
     pub ours: f64,
     pub absolute_difference: f64,
     pub relative_difference: f64,
@@ -38,11 +38,14 @@ pub struct Context<'a> {
     artifacts: BTreeMap<String, &'a UpstreamArtifact>,
     tables: BTreeMap<String, Table>,
     published: BTreeMap<String, PublishedEntry>,
+    /// The errata of the documents, in document order.
+    errata: Vec<Erratum>,
 }
 
 impl<'a> Context<'a> {
     /// Indexes upstream artifacts by reference and by name (the part after
-    /// `step.`, where unique) and the published entries by id.
+    /// `step.`, where unique) and the published entries by id, and gathers the
+    /// documents' errata.
     pub fn new(artifacts: &[&'a UpstreamArtifact], documents: &[PublishedDocument]) -> Self {
         let mut by_name = BTreeMap::new();
         let mut shared_names = std::collections::BTreeSet::new();
@@ -77,6 +80,7 @@ impl<'a> Context<'a> {
             artifacts: by_name,
             tables,
             published,
+            errata: documents.iter().flat_map(|d| d.errata.clone()).collect(),
         }
     }
 
@@ -123,6 +127,11 @@ impl<'a> Context<'a> {
     /// Every published entry, by id.
     pub fn published_entries(&self) -> impl Iterator<Item = &PublishedEntry> {
         self.published.values()
+    }
+
+    /// Every erratum of the published documents, in document order.
+    pub fn errata(&self) -> impl Iterator<Item = &Erratum> {
+        self.errata.iter()
     }
 
     /// The artifact's JSON value, if it exists.
@@ -191,7 +200,7 @@ impl<'a> Context<'a> {
     }
 
     /// Compares `ours` with the printed text `printed` of published `entry`,
-    /// applying a registered erratum for (`entry`, `item`) if there is one.
+    /// applying the number erratum for (`entry`, `item`) if there is one.
     pub fn compare(
         &self,
         entry: &str,
@@ -201,8 +210,11 @@ impl<'a> Context<'a> {
         tolerance: Tolerance,
     ) -> Option<Comparison> {
         let printed = Printed::parse(printed)?;
-        let erratum: Option<&Erratum> = errata::all().find(|e| e.entry == entry && e.item == item);
-        let corrected = erratum.and_then(|e| Printed::parse(e.corrected));
+        let erratum = self
+            .errata
+            .iter()
+            .find(|e| e.kind == ErratumKind::Number && e.entry == entry && e.item == item);
+        let corrected = erratum.and_then(|e| Printed::parse(&e.corrected));
         let reference = corrected.as_ref().unwrap_or(&printed);
         let ours = ours.unwrap_or(f64::NAN);
         let c = check(reference, ours, tolerance);
@@ -211,7 +223,7 @@ impl<'a> Context<'a> {
             tolerance: tolerance.describe(reference),
             printed,
             corrected,
-            erratum: erratum.map(|e| e.id),
+            erratum: erratum.map(|e| e.id.clone()),
             ours,
             absolute_difference: c.absolute_difference,
             relative_difference: c.relative_difference,

@@ -9,7 +9,6 @@
 pub mod assess;
 pub mod comparison;
 pub mod context;
-pub mod errata;
 pub mod render;
 
 use assess::{Assessment, Verdict};

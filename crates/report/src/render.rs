@@ -2,8 +2,8 @@
 
 use crate::assess::Verdict;
 use crate::context::{Comparison, Context};
-use crate::errata;
 use crate::ItemReport;
+use mavpc_published::Erratum;
 use mavpc_render::tables::{format_significant, Cell, Precision, Table};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
@@ -164,12 +164,15 @@ consistent, not that an experiment was repeated.\n\n",
 
     // Errata.
     out.push_str("## Errata in the publications\n\nThe transcription keeps the printed values; these corrections are used only for comparison, each with its evidence.\n\n| id | where | printed | corrected | evidence |\n|---|---|---|---|---|\n");
-    for e in errata::all() {
+    // Chapter by chapter, as the report; in file order within a chapter.
+    let mut errata: Vec<&Erratum> = ctx.errata().collect();
+    errata.sort_by_key(|e| chapter_of(&e.entry));
+    for e in errata {
         let _ = writeln!(
             out,
             "| {} | {} ({}) | {} | {} | {} |",
             e.id,
-            display_id(e.entry),
+            display_id(&e.entry),
             e.item,
             e.printed,
             e.corrected,
@@ -275,7 +278,7 @@ fn render_item(out: &mut String, ctx: &Context, item: &ItemReport, results_dir: 
 fn comparison_rows(comparisons: &[Comparison]) -> String {
     let mut t = String::from("| item | printed | ours | abs. diff. | rel. diff. | tolerance | |\n|---|---|---|---|---|---|---|\n");
     for c in comparisons {
-        let printed = match (&c.corrected, c.erratum) {
+        let printed = match (&c.corrected, &c.erratum) {
             (Some(k), Some(id)) => format!("{} → {} ({id})", c.printed.text, k.text),
             _ => c.printed.text.clone(),
         };
@@ -397,7 +400,10 @@ pub fn comparison_table(items: &[ItemReport]) -> Table {
                     .as_ref()
                     .map(|p| Cell::from(p.text.as_str()))
                     .unwrap_or(Cell::Missing),
-                c.erratum.map(Cell::from).unwrap_or(Cell::Missing),
+                c.erratum
+                    .as_deref()
+                    .map(Cell::from)
+                    .unwrap_or(Cell::Missing),
                 c.ours.into(),
                 c.absolute_difference.into(),
                 if c.relative_difference.is_finite() {
