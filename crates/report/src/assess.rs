@@ -4,7 +4,7 @@
 use crate::comparison::{Printed, Tolerance};
 use crate::context::{Comparison, Context};
 use mavpc_published::PublishedEntry;
-use mavpc_render::figures::{Figure, SeriesKind};
+use mavpc_render::figures::{Figure, Panel, SeriesKind};
 
 /// The outcome for one published item.
 #[derive(Debug, Clone, PartialEq)]
@@ -138,52 +138,15 @@ pub fn axis_notes(
     let Some(fig) = ctx.artifact(figure).and_then(|a| a.decode::<Figure>().ok()) else {
         return Vec::new();
     };
-    let published: Vec<(String, [f64; 2])> = if entry.panels.is_empty() {
-        entry
-            .axes
-            .get("y")
-            .and_then(|a| range(&a.range))
-            .map(|r| vec![(String::new(), r)])
-            .unwrap_or_default()
-    } else {
-        entry
-            .panels
-            .iter()
-            .filter_map(|p| {
-                p.axes
-                    .get("y")
-                    .and_then(|a| range(&a.range))
-                    .map(|r| (p.quantity.clone(), r))
-            })
-            .collect()
-    };
-    let mut notes = Vec::new();
+    let published = published_y_ranges(entry);
     if published.len() != fig.panels.len() {
-        return notes;
+        return Vec::new();
     }
+    let mut notes = Vec::new();
     for ((quantity, [lo, hi]), panel) in published.iter().zip(&fig.panels) {
-        let ys: Vec<f64> = panel
-            .series
-            .iter()
-            .flat_map(|s| match &s.kind {
-                SeriesKind::Line { points } | SeriesKind::Markers { points, .. } => {
-                    points.iter().map(|p| p[1]).collect()
-                }
-                SeriesKind::Band { lower, upper, .. } => {
-                    lower.iter().chain(upper).copied().collect()
-                }
-                _ => Vec::new(),
-            })
-            .filter(|v| v.is_finite())
-            .collect();
-        if ys.is_empty() {
+        let Some((min, max)) = y_extent(panel) else {
             continue;
-        }
-        let (min, max) = ys
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-                (a.min(v), b.max(v))
-            });
+        };
         let span = (hi - lo).abs().max(f64::MIN_POSITIVE);
         let outside = min < lo - 0.01 * span || max > hi + 0.01 * span;
         let name = if quantity.is_empty() {
@@ -205,10 +168,58 @@ pub fn axis_notes(
     notes
 }
 
+/// The printed y-axis range of each panel (quantity, [lower, upper]): of the
+/// published panels in order, or of the single `axes` (with no quantity).
+fn published_y_ranges(entry: &PublishedEntry) -> Vec<(String, [f64; 2])> {
+    if entry.panels.is_empty() {
+        return entry
+            .axes
+            .get("y")
+            .and_then(|a| range(&a.range))
+            .map(|r| vec![(String::new(), r)])
+            .unwrap_or_default();
+    }
+    entry
+        .panels
+        .iter()
+        .filter_map(|p| {
+            p.axes
+                .get("y")
+                .and_then(|a| range(&a.range))
+                .map(|r| (p.quantity.clone(), r))
+        })
+        .collect()
+}
+
+/// The smallest and largest finite y value of our panel's lines, markers and
+/// bands (None if it has none).
+fn y_extent(panel: &Panel) -> Option<(f64, f64)> {
+    let ys: Vec<f64> = panel
+        .series
+        .iter()
+        .flat_map(|s| match &s.kind {
+            SeriesKind::Line { points } | SeriesKind::Markers { points, .. } => {
+                points.iter().map(|p| p[1]).collect()
+            }
+            SeriesKind::Band { lower, upper, .. } => lower.iter().chain(upper).copied().collect(),
+            _ => Vec::new(),
+        })
+        .filter(|v| v.is_finite())
+        .collect();
+    if ys.is_empty() {
+        return None;
+    }
+    Some(
+        ys.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            }),
+    )
+}
+
 fn range(r: &[String]) -> Option<[f64; 2]> {
-    let parse = |s: &String| s.trim().trim_end_matches(['%', '°']).parse::<f64>().ok();
     match r {
-        [a, b] => Some([parse(a)?, parse(b)?]),
+        [a, b] => Some([Printed::parse(a)?.value, Printed::parse(b)?.value]),
         _ => None,
     }
 }
@@ -244,13 +255,7 @@ pub fn printed_tolerance(printed: &str) -> Tolerance {
 /// The printed cell of published table `entry` in the row whose first cell is
 /// `key`.
 pub fn printed_cell<'e>(entry: &'e PublishedEntry, key: &str, column: &str) -> Option<&'e str> {
-    let j = entry.columns.iter().position(|c| c == column)?;
-    entry
-        .rows
-        .iter()
-        .find(|r| r.first().and_then(|c| c.as_deref()) == Some(key))?
-        .get(j)?
-        .as_deref()
+    entry.cell(entry.row_labelled(key).ok()?, column).ok()
 }
 
 /// The largest relative difference among the comparisons outside tolerance.

@@ -165,16 +165,7 @@ impl<'a> Context<'a> {
         key: &str,
         column: &str,
     ) -> Option<f64> {
-        let t = self.table(table)?;
-        let k = t.column_index(key_column)?;
-        let c = t.column_index(column)?;
-        t.rows
-            .iter()
-            .find(|r| cell_matches(&r[k], key))
-            .and_then(|r| match r[c] {
-                Cell::Number(x) => Some(x),
-                _ => None,
-            })
+        self.cell_where(table, &[(key_column, key)], column)
     }
 
     /// A number in our table: the first row whose cells in `keys` match.
@@ -250,7 +241,7 @@ impl<'a> Context<'a> {
             let label_cells: Vec<(String, String)> = key
                 .iter()
                 .filter_map(|(pc, oc)| {
-                    let j = p.columns.iter().position(|c| c == pc)?;
+                    let j = p.column(pc).ok()?;
                     Some(((*oc).to_owned(), row.get(j)?.clone()?))
                 })
                 .collect();
@@ -264,7 +255,7 @@ impl<'a> Context<'a> {
                 .map(|(c, v)| (c.as_str(), v.as_str()))
                 .collect();
             for (pc, oc) in columns {
-                let Some(j) = p.columns.iter().position(|c| c == pc) else {
+                let Ok(j) = p.column(pc) else {
                     continue;
                 };
                 let Some(Some(text)) = row.get(j) else {
