@@ -6,17 +6,19 @@
 use anyhow::Context;
 use mavpc_aero::avl::parse_avl_model;
 use mavpc_aero::models::ModelArtifact;
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_engine::{
+    InputSpec, Inputs, ModelId, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
+};
 use mavpc_numerics::control::{
     lateral_parametric_model, InputMatrixSource, LateralModelOptions, ReferenceFlight,
     LONGITUDINAL_STATES,
 };
 use mavpc_numerics::linsys::{
-    damping_ratio, eigen, natural_frequency, Complex, Matrix, StateSpace,
+    damping_ratio, eigen, natural_frequency, Complex, Matrix, ParametricStateSpace, StateSpace,
 };
 use mavpc_render::equations::parametric_json;
 use mavpc_render::tables::{Precision, Table};
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
 
 mavpc_engine::step_params! {
     /// Parameters of `lateral_model`.
@@ -69,6 +71,34 @@ pub struct LateralVehicle {
     pub reference_flight: ReferenceFlight,
 }
 
+/// The vehicle for the controller design and the path evaluation.
+pub const VEHICLE: ValueId<LateralVehicle> = ValueId::new("vehicle");
+/// Eq 8-2: A0, A1 and B with the distribution of I.
+pub const EQ_8_2: ModelId = ModelId::new("eq_8_2");
+/// The lateral modes of Eq 8-2 at I = 0, printed and corrected signs.
+pub const LATERAL_MODES: TableId<LateralModeRow> = TableId::new("ch8_lateral_modes");
+
+/// One eigenvalue of the lateral-directional block of Eq 8-2 at I = 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LateralModeRow {
+    /// `printed` (L_r, N_p as Eq 8-1/8-2 print them) or `corrected`.
+    pub signs: String,
+    pub l_r: f64,
+    pub n_p: f64,
+    pub eigenvalue_re_per_s: f64,
+    pub eigenvalue_im_rad_s: f64,
+    /// NaN for the neutral heading mode (λ = 0).
+    #[serde(deserialize_with = "nan_if_missing")]
+    pub damping_ratio: f64,
+    pub natural_frequency_rad_s: f64,
+}
+
+/// Reads a number that may be NaN: a table reaches the report as JSON, where
+/// a NaN cell becomes null, read back as a missing cell.
+pub(super) fn nan_if_missing<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Option::<f64>::deserialize(d).map(|x| x.unwrap_or(f64::NAN))
+}
+
 impl Step for LateralModel {
     type Params = LateralModelParams;
     const KIND: &'static str = "lateral_model";
@@ -92,13 +122,11 @@ impl Step for LateralModel {
 
     fn outputs(_: &LateralModelParams) -> Vec<OutputSpec> {
         vec![
-            OutputSpec::internal(
-                "vehicle",
+            VEHICLE.output(
                 "Eq 8-2, the corrected Eq 8-1, the turbulence distribution and the reference flight",
             ),
-            OutputSpec::model("eq_8_2", "A0, A1 and B of Eq 8-2 with the parameter distribution"),
-            OutputSpec::table(
-                "ch8_lateral_modes",
+            EQ_8_2.output("A0, A1 and B of Eq 8-2 with the parameter distribution"),
+            LATERAL_MODES.output(
                 "lateral modes of Eq 8-2 at I = 0 with the printed and the corrected L_r, N_p",
             ),
         ]
@@ -107,133 +135,173 @@ impl Step for LateralModel {
     fn run(p: &LateralModelParams, inputs: &Inputs, _: &StepContext) -> anyhow::Result<Outputs> {
         let longitudinal: ModelArtifact = inputs.value("model")?;
         let avl_file = inputs.file("avl")?;
-        let avl_data = parse_avl_model(avl_file.text()?, &avl_file.path)?;
-        let avl = avl_data.full;
-        let avl_source = "Eq 8-1";
-        let reference = ReferenceFlight {
-            u0_m_s: avl_data.flight_speed_m_s,
-            w0_m_s: p.reference_w0_m_s,
-            theta0_rad: avl_data.theta0_rad,
-        };
+        let avl = parse_avl_model(avl_file.text()?, &avl_file.path)?;
         if !(p.turbulence_sd_pct.is_finite() && p.turbulence_sd_pct >= 0.0) {
             anyhow::bail!(
                 "turbulence_sd_pct = {}: expected a finite value ≥ 0",
                 p.turbulence_sd_pct
             );
         }
-        let options = LateralModelOptions {
-            lateral_turbulence_factor: p.lateral_turbulence_factor,
-            flip_roll_yaw_coupling_signs: p.flip_roll_yaw_coupling_signs,
-            input_matrix: p.input_matrix,
-        };
-        let model =
-            lateral_parametric_model(&longitudinal.model, &avl, &options).with_context(|| {
-                format!(
-                    "building Eq 8-2 from `model` ({}) and {}",
-                    longitudinal.equation, avl_file.path
-                )
-            })?;
-        let printed = LateralModelOptions {
-            flip_roll_yaw_coupling_signs: false,
-            ..options.clone()
-        };
-        let printed_model = lateral_parametric_model(&longitudinal.model, &avl, &printed)?;
-        let mut avl_model = avl.clone();
-        let lateral_rows = lateral_indices(&avl);
-        for &i in &lateral_rows {
-            for &j in &lateral_rows {
-                avl_model.a[(i, j)] = model.a[0][(i, j)];
-            }
-        }
-
-        let mut conventions = longitudinal.conventions.clone();
-        conventions.push(format!(
-            "Eq 8-2 longitudinal block: {} at I = 0 and its slope (the upstream model), lateral block from {avl_source} ({}).",
-            longitudinal.equation, avl_file.path
-        ));
-        conventions.push(format!(
-            "Lateral turbulence rule: A1 = {}·A0 in the v column of the lateral rows (Section 8.1).",
-            p.lateral_turbulence_factor
-        ));
-        conventions.push(if p.flip_roll_yaw_coupling_signs {
-            "Correction: L_r = A(p, r) and N_p = A(r, p) with signs flipped from the printed −15.27 and +2.402 (required by the Eq 8-9 gains, the lateral modes and PC stability).".into()
-        } else {
-            "L_r and N_p with their printed signs (−15.27, +2.402): the lateral block is unstable.".into()
-        });
-        conventions.push(match p.input_matrix {
-            InputMatrixSource::Avl => "B from Eq 8-1 (B(3,1) = 3.798, as Eq 8-2 prints).".into(),
-            InputMatrixSource::LongitudinalModel => format!(
-                "Elevator rows of B from {} instead of Eq 8-1.",
-                longitudinal.equation
-            ),
-        });
-        conventions.push(format!(
-            "I ~ N({}, {}²) % about {} %, expanded in He_0…He_{} (Section 8.1).",
-            p.turbulence_mean_pct, p.turbulence_sd_pct, model.parameter_reference, p.pc_order
-        ));
+        let (model, printed_model) = eq_8_2_models(p, &longitudinal, &avl.full, &avl_file.path)?;
         let artifact = ModelArtifact {
             equation: "Eq 8-2".into(),
             data_note: longitudinal.data_note.clone(),
-            conventions: conventions.clone(),
-            model: model.clone(),
+            conventions: conventions(p, &longitudinal, &avl_file.path, &model),
+            model,
         };
-        let mut notes = vec![artifact.data_note.clone()];
-        notes.extend(conventions);
-        let mut json = parametric_json(&model, &notes);
-        json["parameter"]["distribution"] = serde_json::json!({
-            "kind": "normal",
-            "mean": p.turbulence_mean_pct,
-            "sd": p.turbulence_sd_pct,
-        });
 
-        let mut modes = Table::new(
+        let mut out = Outputs::new();
+        out.value(EQ_8_2, &eq_8_2_json(p, &artifact))?;
+        out.table(
+            LATERAL_MODES,
+            lateral_modes_table(&avl.full, &printed_model, &artifact)?,
+        );
+        out.value(
+            VEHICLE,
+            &LateralVehicle {
+                avl_model: corrected_avl_model(&avl.full, &artifact.model),
+                model: artifact,
+                turbulence_mean_pct: p.turbulence_mean_pct,
+                turbulence_sd_pct: p.turbulence_sd_pct,
+                pc_order: p.pc_order,
+                reference_flight: ReferenceFlight {
+                    u0_m_s: avl.flight_speed_m_s,
+                    w0_m_s: p.reference_w0_m_s,
+                    theta0_rad: avl.theta0_rad,
+                },
+            },
+        )?;
+        Ok(out)
+    }
+}
+
+/// Eq 8-2 from the longitudinal model and Eq 8-1 (`avl`), with the options
+/// of `p` and, for comparison, with the printed signs of L_r and N_p.
+fn eq_8_2_models(
+    p: &LateralModelParams,
+    longitudinal: &ModelArtifact,
+    avl: &StateSpace,
+    avl_path: &str,
+) -> anyhow::Result<(ParametricStateSpace, ParametricStateSpace)> {
+    let options = LateralModelOptions {
+        lateral_turbulence_factor: p.lateral_turbulence_factor,
+        flip_roll_yaw_coupling_signs: p.flip_roll_yaw_coupling_signs,
+        input_matrix: p.input_matrix,
+    };
+    let model =
+        lateral_parametric_model(&longitudinal.model, avl, &options).with_context(|| {
+            format!(
+                "building Eq 8-2 from `model` ({}) and {avl_path}",
+                longitudinal.equation
+            )
+        })?;
+    let printed = LateralModelOptions {
+        flip_roll_yaw_coupling_signs: false,
+        ..options
+    };
+    let printed_model = lateral_parametric_model(&longitudinal.model, avl, &printed)?;
+    Ok((model, printed_model))
+}
+
+/// Eq 8-1 with the lateral block of Eq 8-2 at I = 0 (the corrected L_r, N_p):
+/// the model Section 8.2 says the controller was designed on.
+fn corrected_avl_model(avl: &StateSpace, model: &ParametricStateSpace) -> StateSpace {
+    let mut corrected = avl.clone();
+    let lateral_rows = lateral_indices(avl);
+    for &i in &lateral_rows {
+        for &j in &lateral_rows {
+            corrected.a[(i, j)] = model.a[0][(i, j)];
+        }
+    }
+    corrected
+}
+
+/// How Eq 8-2 was assembled from the upstream model and Eq 8-1 (Section 8.1),
+/// after the upstream model's own conventions.
+fn conventions(
+    p: &LateralModelParams,
+    longitudinal: &ModelArtifact,
+    avl_path: &str,
+    model: &ParametricStateSpace,
+) -> Vec<String> {
+    let mut conventions = longitudinal.conventions.clone();
+    conventions.push(format!(
+        "Eq 8-2 longitudinal block: {} at I = 0 and its slope (the upstream model), lateral block from Eq 8-1 ({avl_path}).",
+        longitudinal.equation
+    ));
+    conventions.push(format!(
+        "Lateral turbulence rule: A1 = {}·A0 in the v column of the lateral rows (Section 8.1).",
+        p.lateral_turbulence_factor
+    ));
+    conventions.push(if p.flip_roll_yaw_coupling_signs {
+        "Correction: L_r = A(p, r) and N_p = A(r, p) with signs flipped from the printed −15.27 and +2.402 (required by the Eq 8-9 gains, the lateral modes and PC stability).".into()
+    } else {
+        "L_r and N_p with their printed signs (−15.27, +2.402): the lateral block is unstable.".into()
+    });
+    conventions.push(match p.input_matrix {
+        InputMatrixSource::Avl => "B from Eq 8-1 (B(3,1) = 3.798, as Eq 8-2 prints).".into(),
+        InputMatrixSource::LongitudinalModel => format!(
+            "Elevator rows of B from {} instead of Eq 8-1.",
+            longitudinal.equation
+        ),
+    });
+    conventions.push(format!(
+        "I ~ N({}, {}²) % about {} %, expanded in He_0…He_{} (Section 8.1).",
+        p.turbulence_mean_pct, p.turbulence_sd_pct, model.parameter_reference, p.pc_order
+    ));
+    conventions
+}
+
+/// The published Eq 8-2: its matrices, provenance and conventions, and the
+/// distribution of I.
+fn eq_8_2_json(p: &LateralModelParams, artifact: &ModelArtifact) -> serde_json::Value {
+    let mut notes = vec![artifact.data_note.clone()];
+    notes.extend(artifact.conventions.iter().cloned());
+    let mut json = parametric_json(&artifact.model, &notes);
+    json["parameter"]["distribution"] = serde_json::json!({
+        "kind": "normal",
+        "mean": p.turbulence_mean_pct,
+        "sd": p.turbulence_sd_pct,
+    });
+    json
+}
+
+/// The lateral-directional modes at I = 0 with the printed (`printed_model`)
+/// and the corrected (`artifact`) signs of L_r and N_p.
+fn lateral_modes_table(
+    avl: &StateSpace,
+    printed_model: &ParametricStateSpace,
+    artifact: &ModelArtifact,
+) -> anyhow::Result<Table> {
+    let lateral_rows = lateral_indices(avl);
+    let (ip, ir) = (index(avl, "p")?, index(avl, "r")?);
+    let mut rows = Vec::new();
+    for (label, a0) in [
+        ("printed", &printed_model.a[0]),
+        ("corrected", &artifact.model.a[0]),
+    ] {
+        let block = submatrix(a0, &lateral_rows);
+        for lambda in sorted_eigenvalues(&block)? {
+            rows.push(LateralModeRow {
+                signs: label.into(),
+                l_r: a0[(ip, ir)],
+                n_p: a0[(ir, ip)],
+                eigenvalue_re_per_s: lambda.re,
+                eigenvalue_im_rad_s: lambda.im,
+                damping_ratio: damping_ratio(lambda),
+                natural_frequency_rad_s: natural_frequency(lambda),
+            });
+        }
+    }
+    Ok(LATERAL_MODES
+        .table(
             "Lateral-directional modes of Eq 8-2 at I = 0 (states v, p, r, φ, ψ) with the printed and the corrected signs of L_r and N_p",
-            &[
-                "signs",
-                "l_r",
-                "n_p",
-                "eigenvalue_re_per_s",
-                "eigenvalue_im_rad_s",
-                "damping_ratio",
-                "natural_frequency_rad_s",
-            ],
+            &rows,
         )
         .with_all_precision(Precision::Significant(4))
         .with_precision("signs", Precision::Plain)
         .note(&artifact.data_note)
-        .note("The printed signs give a real unstable pair and no Dutch roll; the corrected signs give roll subsidence, Dutch roll, spiral and the neutral heading mode.");
-        let (ip, ir) = (index(&avl, "p")?, index(&avl, "r")?);
-        for (label, a0) in [("printed", &printed_model.a[0]), ("corrected", &model.a[0])] {
-            let block = submatrix(a0, &lateral_rows);
-            for lambda in sorted_eigenvalues(&block)? {
-                modes.push(vec![
-                    label.into(),
-                    a0[(ip, ir)].into(),
-                    a0[(ir, ip)].into(),
-                    lambda.re.into(),
-                    lambda.im.into(),
-                    damping_ratio(lambda).into(),
-                    natural_frequency(lambda).into(),
-                ]);
-            }
-        }
-
-        let mut out = Outputs::new();
-        out.value(
-            "vehicle",
-            &LateralVehicle {
-                model: artifact,
-                avl_model,
-                turbulence_mean_pct: p.turbulence_mean_pct,
-                turbulence_sd_pct: p.turbulence_sd_pct,
-                pc_order: p.pc_order,
-                reference_flight: reference,
-            },
-        )?;
-        out.value("eq_8_2", &json)?;
-        out.table("ch8_lateral_modes", modes);
-        Ok(out)
-    }
+        .note("The printed signs give a real unstable pair and no Dutch roll; the corrected signs give roll subsidence, Dutch roll, spiral and the neutral heading mode."))
 }
 
 fn index(model: &StateSpace, name: &str) -> anyhow::Result<usize> {
@@ -266,8 +334,14 @@ pub(super) fn sorted_eigenvalues(a: &Matrix) -> anyhow::Result<Vec<Complex>> {
         .into_iter()
         .map(|m| Complex::new(clean(m.eigenvalue.re), clean(m.eigenvalue.im)))
         .collect();
-    v.sort_by(|x, y| x.re.total_cmp(&y.re).then(y.im.total_cmp(&x.im)));
+    sort_eigenvalues(&mut v);
     Ok(v)
+}
+
+/// Orders eigenvalues by real part, then by imaginary part, the positive one
+/// of a conjugate pair first (the order of the eigenvalue tables).
+pub(super) fn sort_eigenvalues(v: &mut [Complex]) {
+    v.sort_by(|x, y| x.re.total_cmp(&y.re).then(y.im.total_cmp(&x.im)));
 }
 
 #[cfg(test)]

@@ -4,8 +4,8 @@
 //! and `path_monte_carlo`, and their report assessments.
 
 mod assess;
-mod lateral_model;
-mod lqr;
+pub mod lateral_model;
+pub mod lqr;
 mod path_evaluation;
 mod path_monte_carlo;
 
