@@ -6,8 +6,9 @@
 mod assess;
 pub mod lateral_model;
 pub mod lqr;
-mod path_evaluation;
-mod path_monte_carlo;
+pub mod path_evaluation;
+mod path_figures;
+pub mod path_monte_carlo;
 
 pub use assess::assess;
 pub use lateral_model::{LateralModel, LateralVehicle};
