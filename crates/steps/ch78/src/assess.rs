@@ -2,10 +2,19 @@
 //! value of the LQR tracking control and the stochastic path evaluation is
 //! compared with ours.
 
+use crate::lateral_model::{EQ_8_2, LATERAL_MODES, VEHICLE};
+use crate::lqr::{DesignCheckRow, CLOSED_LOOP_EIGENVALUES, EQ_8_9, LQR_DESIGN};
+use crate::path_evaluation::{
+    self as evaluation, kind_name, EvaluationIds, ProbabilityRow, YesNo, FIG_8_11,
+};
+use crate::path_monte_carlo::{self as monte_carlo, MonteCarloIds};
+use mavpc_engine::{ModelId, TableId};
+use mavpc_numerics::probability::ZoneKind;
 use mavpc_published::PublishedEntry;
-use mavpc_report::assess::{axis_notes, Assessment};
+use mavpc_report::assess::{axis_notes, short, Assessment};
 use mavpc_report::comparison::Tolerance;
 use mavpc_report::context::{Comparison, Context};
+use serde::de::DeserializeOwned;
 
 /// Why the mission probabilities can only be compared qualitatively.
 const RECONSTRUCTED_MISSIONS: &str = "The dissertation gives the mission geometry, the heading command and the \
@@ -26,122 +35,196 @@ digit for several gains: the published gains were computed from unrounded matric
 pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
     let id = entry.id.as_str();
     Some(match id {
-        "eq_8_1" => Assessment::new(&["eq_8_2", "ch8_lateral_modes"])
-            .with(matrix_comparisons(ctx, entry, "eq_8_2", &[("A", "A0"), ("B", "B")], |symbol, r, c| {
-                symbol == "B" || !(is_longitudinal(r) || is_longitudinal(c))
-            }))
-            .note("Eq 8-1 is an input (data/avl/genmav.yaml). Its lateral block and B are compared with the Eq 8-2 we build from it; its longitudinal block is not used: the Eq 8-9 gains are reproduced only with Eq 8-2 at I = 0 (Eq 6-40 at 3.5 %), not with the AVL block Section 8.2 names (E8.6).")
-            .note(lateral_modes_note(ctx)),
-        "eq_8_2" => with_largest_miss(
-            Assessment::new(&["eq_8_2", "ch8_lateral_modes"])
-                .with(matrix_comparisons(ctx, entry, "eq_8_2", &[("A0", "A0"), ("A1", "A1"), ("B", "B")], |_, _, _| true)),
-        )
-            .deviation(LONGITUDINAL_FROM_CHAIN)
-            .note("Lateral turbulence terms by the Section 8.1 rule (lateral_model.lateral_turbulence_factor = −0.1, v column only): they reproduce the printed 0.0219, 3.893, 0.0490 exactly.")
-            .note(lateral_modes_note(ctx)),
-        "eq_8_8" => Assessment::new(&["ch8_lqr_design", "eq_8_9"])
-            .with(
-                [
-                    ctx.compare(id, "Q(int_psi,int_psi)", "1.5", design(ctx, "kff_weighted_norm_squared"), Tolerance::default()),
-                ]
-                .into_iter()
-                .flatten()
-                .collect(),
-            )
-            .note("Q and R are parameters of step lqr with Eq 8-8 as defaults. Compared: Q(∫ψ, ∫ψ) recovered from our gains by the CARE identity Kffᵀ·R·Kff = Q(∫ψ, ∫ψ), which holds because the integral state's column of A_supp is zero; the published Kff gives 0.3502² + 1.174² = 1.5009, which confirms Q(1,1) = 1.5, R = I and a continuous-time design."),
-        "eq_8_9" => with_largest_miss(
-            Assessment::new(&["eq_8_9", "ch8_lqr_design", "ch8_closed_loop_eigenvalues"])
-                .with(matrix_comparisons(ctx, entry, "eq_8_9", &[("Kff", "Kff"), ("K", "K")], |_, _, _| true)),
-        )
-            .deviation(format!(
-                "{LONGITUDINAL_FROM_CHAIN} K(2,v) = 0.02011 against the printed 0.02008 (0.16 %) also with the printed model; every other lateral gain matches to four figures."
-            ))
-            .note(format!(
-                "Designed on Eq 8-2 at I = 0 with L_r, N_p sign-corrected (E8.1–E8.4, E8.6). CARE residual ‖AᵀX + XA − XBR⁻¹BᵀX + Q‖_F = {}, max Re λ of the design loop {} /s and of the PC closed loop of Eq 8-10 (p = 5, Kronecker gains) {} /s (ch8_lqr_design, ch8_closed_loop_eigenvalues).",
-                short(design(ctx, "care_residual_norm")),
-                short(design(ctx, "design_spectral_abscissa_per_s")),
-                short(design(ctx, "pc_spectral_abscissa_per_s")),
-            )),
-        "table_8_1" | "table_8_2" => {
-            let (prefix, mc) = if id == "table_8_1" {
-                ("ch8_collision", "ch8_collision_monte_carlo")
-            } else {
-                ("ch8_sensing", "ch8_sensing_monte_carlo")
-            };
-            let screening = format!("{prefix}_screening");
-            Assessment::new(&[id, mc, screening.as_str()])
-                .with(ctx.compare_table(id, id, &[("probability", "probability")], &[("value", "value")], Tolerance::default()))
-                .deviation(RECONSTRUCTED_MISSIONS)
-                .note(monte_carlo_note(ctx, mc))
+        "eq_8_1" => eq_8_1(ctx, entry),
+        _ if EQ_8_2.is(id) => eq_8_2(ctx, entry),
+        "eq_8_8" => eq_8_8(ctx, id),
+        _ if EQ_8_9.is(id) => eq_8_9(ctx, entry),
+        _ if evaluation::COLLISION.probabilities.is(id) => {
+            probability_table(ctx, &evaluation::COLLISION, &monte_carlo::COLLISION)
         }
-        "prose_8_model" => {
-            let order = ctx.value("vehicle").and_then(|v| v["pc_order"].as_f64());
-            let (n_states, n_inputs) = ctx
-                .value("eq_8_2")
-                .map(|v| (v["states"].as_array().map_or(0, Vec::len), v["inputs"].as_array().map_or(0, Vec::len)))
-                .unwrap_or((0, 0));
-            let terms = order.map(|p| p + 1.0);
-            let distribution = |k: &str| ctx.value("eq_8_2").and_then(|v| v["parameter"]["distribution"][k].as_f64());
-            Assessment::new(&["eq_8_2", "vehicle"])
-                .with(ctx.compare_values(
-                    id,
-                    &[
-                        ("turbulence_intensity_mean_pct", distribution("mean")),
-                        ("turbulence_intensity_sd_pct", distribution("sd")),
-                        ("expanded_states", terms.map(|t| t * n_states as f64)),
-                        ("expanded_inputs", terms.map(|t| t * n_inputs as f64)),
-                    ],
-                    Tolerance::default(),
-                ))
-                .note(format!(
-                    "Hermite order {} (printed \"fifth\"); the Section 8.1 turbulence rule is applied with factor −0.1 (printed \"roughly one-tenth … of the opposite sign\"): A1/A0 in the v column = {}.",
-                    order.map_or("–".into(), |p| format!("{p}")),
-                    short(v_column_ratio(ctx)),
-                ))
+        _ if evaluation::SENSING.probabilities.is(id) => {
+            probability_table(ctx, &evaluation::SENSING, &monte_carlo::SENSING)
         }
-        "prose_8_collision" => {
-            let kept = count_rows(ctx, "ch8_collision_screening", |kind, kept| kind == "no-fly zone" && kept);
-            let ignored = count_rows(ctx, "ch8_collision_screening", |kind, kept| kind == "no-fly zone" && !kept);
-            Assessment::new(&["ch8_collision_screening"])
-                .with(ctx.compare_values(id, &[("obstacles_kept", kept)], Tolerance::default()))
-                .note(format!(
-                    "Screening (mean ± kσ envelope, then P(zone | x_POI) against the mission's threshold) keeps {} no-fly zones and ignores {} (printed \"the two remaining obstacles are ignored\").",
-                    kept.map_or("–".into(), |v| format!("{v}")),
-                    ignored.map_or("–".into(), |v| format!("{v}"))
-                ))
-        }
-        "prose_8_sensing" => Assessment::new(&["table_8_2", "ch8_sensing_screening"])
-            .with(ctx.compare_values(
-                id,
-                &[(
-                    "partial_success",
-                    ctx.cell("table_8_2", "probability", "P(partial success)", "value"),
-                )],
-                Tolerance::default(),
-            ))
-            .deviation(RECONSTRUCTED_MISSIONS)
-            .note("The four targets, the roll bounds ±0.2 rad (±11.5°) and the lateral bounds of targets 3 (−93…−83 m) and 4 (−10…+10 m) are inputs of data/missions/sensing.yaml taken from this text. Eq 8-13's partial success is computed by the same chain rule, P(S4 | S2 ∩ S1)·P(S2 | S1)·P(S1)."),
-        "prose_7_moment_matching" | "prose_7_two_moment_reconstruction" => Assessment::new(&["ch7_demo_probabilities"]).note(
+        "prose_8_model" => prose_8_model(ctx, id),
+        "prose_8_collision" => prose_8_collision(ctx, id),
+        "prose_8_sensing" => prose_8_sensing(ctx, id),
+        "prose_7_moment_matching" | "prose_7_two_moment_reconstruction" => Assessment::new(&[evaluation::CHAPTER7_DEMO.probabilities.id()]).note(
             "Method statements: Eq 7-20 matches as many moments of each state as its expansion order allows (the method note of ch7_demo_probabilities and Tables 8-1/8-2 says how many); the two-moment Gaussian reconstruction uses exactly the means, variances and covariances of x, y (and φ for sensing) listed here. path_evaluation.reconstruction = power_normal adds skewness and kurtosis where the moments admit it.",
         ),
         "fig_8_1" => Assessment::new(&[]).note("The loop of Fig 8-1 is built by control::parametric_tracking_loop (closed loop with the heading integral and the Eq 3-56 kinematics)."),
-        "fig_7_7" | "fig_7_8" | "fig_7_9" | "fig_7_10" | "fig_7_11" | "fig_7_12" => {
-            let mut a = Assessment::new(&[id]).note(
-                "Section 7.3's demonstration vehicle is a constant-velocity point mass with Gaussian (u, v) and a reconstructed geometry (data/missions/ch7_demo.yaml): Algorithm 7.1 is exact for it, so the figure checks the method, not the dissertation's numbers.",
-            );
-            a.notes.extend(axis_notes(ctx, entry, id));
-            a
-        }
-        "fig_8_2" | "fig_8_3" | "fig_8_4" | "fig_8_5" | "fig_8_6" | "fig_8_7" | "fig_8_8" | "fig_8_9" | "fig_8_10" | "fig_8_11" | "fig_8_12" | "fig_8_13" => {
-            let mut a = Assessment::new(&[id]).note(RECONSTRUCTED_MISSIONS);
-            a.notes.extend(axis_notes(ctx, entry, id));
-            if id == "fig_8_11" {
-                a = a.note("The printed roll axis −0.3 … 0.3 is labelled in degrees but matches the ±0.2 rad bounds of the text only in radians; ours is drawn in degrees.");
-            }
-            a
+        _ if has_figure(&evaluation::CHAPTER7_DEMO, id) => demonstration_figure(ctx, entry),
+        _ if has_figure(&evaluation::COLLISION, id) || has_figure(&evaluation::SENSING, id) => {
+            mission_figure(ctx, entry)
         }
         _ => return None,
     })
+}
+
+/// Eq 8-1 (an input): its lateral block and B against the Eq 8-2 built from it.
+fn eq_8_1(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    Assessment::new(&[EQ_8_2.id(), LATERAL_MODES.id()])
+        .with(matrix_comparisons(ctx, entry, EQ_8_2, &[("A", "A0"), ("B", "B")], |symbol, r, c| {
+            symbol == "B" || !(is_longitudinal(r) || is_longitudinal(c))
+        }))
+        .note("Eq 8-1 is an input (data/avl/genmav.yaml). Its lateral block and B are compared with the Eq 8-2 we build from it; its longitudinal block is not used: the Eq 8-9 gains are reproduced only with Eq 8-2 at I = 0 (Eq 6-40 at 3.5 %), not with the AVL block Section 8.2 names (E8.6).")
+        .note(lateral_modes_note(ctx))
+}
+
+/// Eq 8-2: every entry of A0, A1 and B.
+fn eq_8_2(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    with_largest_miss(
+        Assessment::new(&[EQ_8_2.id(), LATERAL_MODES.id()]).with(matrix_comparisons(
+            ctx,
+            entry,
+            EQ_8_2,
+            &[("A0", "A0"), ("A1", "A1"), ("B", "B")],
+            |_, _, _| true,
+        )),
+    )
+    .deviation(LONGITUDINAL_FROM_CHAIN)
+    .note("Lateral turbulence terms by the Section 8.1 rule (lateral_model.lateral_turbulence_factor = −0.1, v column only): they reproduce the printed 0.0219, 3.893, 0.0490 exactly.")
+    .note(lateral_modes_note(ctx))
+}
+
+/// Eq 8-8: Q(∫ψ, ∫ψ) recovered from our gains by the CARE identity.
+fn eq_8_8(ctx: &Context, id: &str) -> Assessment {
+    let design = ctx.rows(&LQR_DESIGN);
+    Assessment::new(&[LQR_DESIGN.id(), EQ_8_9.id()])
+        .with(
+            ctx.compare(
+                id,
+                "Q(int_psi,int_psi)",
+                "1.5",
+                DesignCheckRow::find(&design, "kff_weighted_norm_squared"),
+                Tolerance::default(),
+            )
+            .into_iter()
+            .collect(),
+        )
+        .note("Q and R are parameters of step lqr with Eq 8-8 as defaults. Compared: Q(∫ψ, ∫ψ) recovered from our gains by the CARE identity Kffᵀ·R·Kff = Q(∫ψ, ∫ψ), which holds because the integral state's column of A_supp is zero; the published Kff gives 0.3502² + 1.174² = 1.5009, which confirms Q(1,1) = 1.5, R = I and a continuous-time design.")
+}
+
+/// Eq 8-9: every gain, with the accuracy of the design.
+fn eq_8_9(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    let rows = ctx.rows(&LQR_DESIGN);
+    let design = |quantity: &str| dash_or(DesignCheckRow::find(&rows, quantity), short);
+    with_largest_miss(
+        Assessment::new(&[EQ_8_9.id(), LQR_DESIGN.id(), CLOSED_LOOP_EIGENVALUES.id()]).with(
+            matrix_comparisons(ctx, entry, EQ_8_9, &[("Kff", "Kff"), ("K", "K")], |_, _, _| true),
+        ),
+    )
+    .deviation(format!(
+        "{LONGITUDINAL_FROM_CHAIN} K(2,v) = 0.02011 against the printed 0.02008 (0.16 %) also with the printed model; every other lateral gain matches to four figures."
+    ))
+    .note(format!(
+        "Designed on Eq 8-2 at I = 0 with L_r, N_p sign-corrected (E8.1–E8.4, E8.6). CARE residual ‖AᵀX + XA − XBR⁻¹BᵀX + Q‖_F = {}, max Re λ of the design loop {} /s and of the PC closed loop of Eq 8-10 (p = 5, Kronecker gains) {} /s (ch8_lqr_design, ch8_closed_loop_eigenvalues).",
+        design("care_residual_norm"),
+        design("design_spectral_abscissa_per_s"),
+        design("pc_spectral_abscissa_per_s"),
+    ))
+}
+
+/// Tables 8-1/8-2: every printed probability, with our Monte Carlo check.
+fn probability_table(ctx: &Context, ids: &EvaluationIds, mc: &MonteCarloIds) -> Assessment {
+    let id = ids.probabilities.id();
+    Assessment::new(&[id, mc.table.id(), ids.screening.id()])
+        .with(ctx.compare_table(
+            id,
+            ids.probabilities,
+            &[("probability", "probability")],
+            &[("value", "value")],
+            Tolerance::default(),
+        ))
+        .deviation(RECONSTRUCTED_MISSIONS)
+        .note(monte_carlo_note(ctx, mc))
+}
+
+/// Section 8.1: the distribution of I and the size of the expanded system.
+fn prose_8_model(ctx: &Context, id: &str) -> Assessment {
+    let order = ctx.decode(&VEHICLE).map(|v| v.pc_order as f64);
+    let model = ctx.value(EQ_8_2);
+    let (n_states, n_inputs) = model
+        .map(|v| {
+            (
+                v["states"].as_array().map_or(0, Vec::len),
+                v["inputs"].as_array().map_or(0, Vec::len),
+            )
+        })
+        .unwrap_or((0, 0));
+    let terms = order.map(|p| p + 1.0);
+    let distribution = |k: &str| model.and_then(|v| v["parameter"]["distribution"][k].as_f64());
+    Assessment::new(&[EQ_8_2.id(), VEHICLE.name()])
+        .with(ctx.compare_values(
+            id,
+            &[
+                ("turbulence_intensity_mean_pct", distribution("mean")),
+                ("turbulence_intensity_sd_pct", distribution("sd")),
+                ("expanded_states", terms.map(|t| t * n_states as f64)),
+                ("expanded_inputs", terms.map(|t| t * n_inputs as f64)),
+            ],
+            Tolerance::default(),
+        ))
+        .note(format!(
+            "Hermite order {} (printed \"fifth\"); the Section 8.1 turbulence rule is applied with factor −0.1 (printed \"roughly one-tenth … of the opposite sign\"): A1/A0 in the v column = {}.",
+            dash_or(order, |p| p.to_string()),
+            dash_or(v_column_ratio(ctx), short),
+        ))
+}
+
+/// Section 8.3: the obstacles the screening keeps and ignores.
+fn prose_8_collision(ctx: &Context, id: &str) -> Assessment {
+    let screening = evaluation::COLLISION.screening;
+    let rows = our_rows(ctx, &screening);
+    let no_fly = kind_name(ZoneKind::NoFly);
+    let count = |kept: YesNo| {
+        rows.as_ref().map(|rows| {
+            rows.iter()
+                .filter(|r| r.kind == no_fly && r.kept == kept)
+                .count() as f64
+        })
+    };
+    let (kept, ignored) = (count(YesNo::Yes), count(YesNo::No));
+    Assessment::new(&[screening.id()])
+        .with(ctx.compare_values(id, &[("obstacles_kept", kept)], Tolerance::default()))
+        .note(format!(
+            "Screening (mean ± kσ envelope, then P(zone | x_POI) against the mission's threshold) keeps {} no-fly zones and ignores {} (printed \"the two remaining obstacles are ignored\").",
+            dash_or(kept, |v| v.to_string()),
+            dash_or(ignored, |v| v.to_string())
+        ))
+}
+
+/// Section 8.4 and Eq 8-13: the partial success of the sensing mission.
+fn prose_8_sensing(ctx: &Context, id: &str) -> Assessment {
+    let ids = &evaluation::SENSING;
+    let partial = ProbabilityRow::find(&ctx.rows(&ids.probabilities), "P(partial success)");
+    Assessment::new(&[ids.probabilities.id(), ids.screening.id()])
+        .with(ctx.compare_values(id, &[("partial_success", partial)], Tolerance::default()))
+        .deviation(RECONSTRUCTED_MISSIONS)
+        .note("The four targets, the roll bounds ±0.2 rad (±11.5°) and the lateral bounds of targets 3 (−93…−83 m) and 4 (−10…+10 m) are inputs of data/missions/sensing.yaml taken from this text. Eq 8-13's partial success is computed by the same chain rule, P(S4 | S2 ∩ S1)·P(S2 | S1)·P(S1).")
+}
+
+/// Whether `id` names one of the figures of `ids`.
+fn has_figure(ids: &EvaluationIds, id: &str) -> bool {
+    ids.figures.iter().any(|f| f.id.is(id))
+}
+
+/// Figs 7-7…7-12: the point-mass demonstration checks the method.
+fn demonstration_figure(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    let mut a = Assessment::new(&[entry.id.as_str()]).note(
+        "Section 7.3's demonstration vehicle is a constant-velocity point mass with Gaussian (u, v) and a reconstructed geometry (data/missions/ch7_demo.yaml): Algorithm 7.1 is exact for it, so the figure checks the method, not the dissertation's numbers.",
+    );
+    a.notes.extend(axis_notes(ctx, entry, &entry.id));
+    a
+}
+
+/// Figs 8-2…8-13: drawn on the reconstructed missions.
+fn mission_figure(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    let mut a = Assessment::new(&[entry.id.as_str()]).note(RECONSTRUCTED_MISSIONS);
+    a.notes.extend(axis_notes(ctx, entry, &entry.id));
+    if FIG_8_11.is(&entry.id) {
+        a = a.note("The printed roll axis −0.3 … 0.3 is labelled in degrees but matches the ±0.2 rad bounds of the text only in radians; ours is drawn in degrees.");
+    }
+    a
 }
 
 /// A note with the largest relative difference among the values outside
@@ -168,14 +251,14 @@ fn is_longitudinal(state: &str) -> bool {
     mavpc_numerics::control::LONGITUDINAL_STATES.contains(&state)
 }
 
-fn design(ctx: &Context, quantity: &str) -> Option<f64> {
-    ctx.cell("ch8_lqr_design", "quantity", quantity, "value")
+/// `x` shown by `show`, or a dash where we have none.
+fn dash_or(x: Option<f64>, show: fn(f64) -> String) -> String {
+    x.map_or("–".into(), show)
 }
 
-fn short(x: Option<f64>) -> String {
-    x.map_or("–".into(), |v| {
-        mavpc_render::tables::format_significant(v, 4)
-    })
+/// The rows of our table `id`, or None where it is absent.
+fn our_rows<R: DeserializeOwned>(ctx: &Context, id: &TableId<R>) -> Option<Vec<R>> {
+    ctx.table(id).map(|_| ctx.rows(id))
 }
 
 /// Compares every printed matrix entry (published symbol → our symbol in the
@@ -184,7 +267,7 @@ fn short(x: Option<f64>) -> String {
 fn matrix_comparisons(
     ctx: &Context,
     entry: &PublishedEntry,
-    ours: &str,
+    ours: ModelId,
     symbols: &[(&str, &str)],
     keep: impl Fn(&str, &str, &str) -> bool,
 ) -> Vec<Comparison> {
@@ -228,35 +311,22 @@ fn matrix_comparisons(
 }
 
 fn lateral_modes_note(ctx: &Context) -> String {
-    let Some(t) = ctx.table("ch8_lateral_modes") else {
-        return "ch8_lateral_modes is missing.".into();
+    let Some(rows) = our_rows(ctx, &LATERAL_MODES) else {
+        return format!("{} is missing.", LATERAL_MODES.id());
     };
-    let (Some(k), Some(re), Some(im)) = (
-        t.column_index("signs"),
-        t.column_index("eigenvalue_re_per_s"),
-        t.column_index("eigenvalue_im_rad_s"),
-    ) else {
-        return "ch8_lateral_modes has unexpected columns.".into();
-    };
-    let list = |label: &str| -> String {
-        t.rows
-            .iter()
-            .filter(|r| matches!(&r[k], mavpc_render::tables::Cell::Text(s) if s == label))
-            .filter_map(|r| match (&r[re], &r[im]) {
-                (mavpc_render::tables::Cell::Number(a), mavpc_render::tables::Cell::Number(b))
-                    if *b >= 0.0 =>
-                {
-                    Some(if *b == 0.0 {
-                        mavpc_render::tables::format_significant(*a, 4)
-                    } else {
-                        format!(
-                            "{} ± {}j",
-                            mavpc_render::tables::format_significant(*a, 4),
-                            mavpc_render::tables::format_significant(*b, 4)
-                        )
-                    })
+    let list = |signs: &str| -> String {
+        rows.iter()
+            .filter(|r| r.signs == signs && r.eigenvalue_im_rad_s >= 0.0)
+            .map(|r| {
+                if r.eigenvalue_im_rad_s == 0.0 {
+                    short(r.eigenvalue_re_per_s)
+                } else {
+                    format!(
+                        "{} ± {}j",
+                        short(r.eigenvalue_re_per_s),
+                        short(r.eigenvalue_im_rad_s)
+                    )
                 }
-                _ => None,
             })
             .collect::<Vec<_>>()
             .join(", ")
@@ -270,7 +340,7 @@ fn lateral_modes_note(ctx: &Context) -> String {
 
 /// A1/A0 of the v column of the L_v row (the rule's factor as applied).
 fn v_column_ratio(ctx: &Context) -> Option<f64> {
-    let m = ctx.value("eq_8_2")?;
+    let m = ctx.value(EQ_8_2)?;
     let states: Vec<&str> = m["states"]
         .as_array()?
         .iter()
@@ -283,37 +353,15 @@ fn v_column_ratio(ctx: &Context) -> Option<f64> {
     Some(m["A1"][p][v].as_f64()? / m["A0"][p][v].as_f64()?)
 }
 
-/// Rows of a screening table by kind and kept flag.
-fn count_rows(ctx: &Context, table: &str, select: impl Fn(&str, bool) -> bool) -> Option<f64> {
-    let t = ctx.table(table)?;
-    let (k, kept) = (t.column_index("kind")?, t.column_index("kept")?);
-    let text = |c: &mavpc_render::tables::Cell| match c {
-        mavpc_render::tables::Cell::Text(s) => s.clone(),
-        _ => String::new(),
-    };
-    Some(
-        t.rows
-            .iter()
-            .filter(|r| select(&text(&r[k]), text(&r[kept]) == "yes"))
-            .count() as f64,
-    )
-}
-
 /// How Algorithm 7.2 compares with the Monte Carlo of the same model.
-fn monte_carlo_note(ctx: &Context, table: &str) -> String {
-    let Some(t) = ctx.table(table) else {
+fn monte_carlo_note(ctx: &Context, mc: &MonteCarloIds) -> String {
+    let table = mc.table.id();
+    let Some(rows) = our_rows(ctx, &mc.table) else {
         return format!("{table} is missing.");
     };
-    let Some(j) = t.column_index("algorithm_within_interval") else {
-        return format!("{table} has no algorithm_within_interval column.");
-    };
-    let decided: Vec<bool> = t
-        .rows
+    let decided: Vec<bool> = rows
         .iter()
-        .filter_map(|r| match &r[j] {
-            mavpc_render::tables::Cell::Text(s) if s == "yes" || s == "no" => Some(s == "yes"),
-            _ => None,
-        })
+        .filter_map(|r| r.algorithm_within_interval.map(|w| w == YesNo::Yes))
         .collect();
     format!(
         "Monte Carlo of the same model ({table}, the dissertation has none): Algorithm 7.2 lies inside the Monte Carlo confidence interval for {} of {} decided probabilities; the PC-surrogate column shows how much of the difference is the two-moment Gaussian reconstruction rather than the PC model.",
@@ -352,12 +400,12 @@ entries:
             "K": [[k_u, -0.37368]],
         });
         UpstreamArtifact {
-            reference: "lqr.eq_8_9".into(),
+            reference: format!("lqr.{}", EQ_8_9.id()),
             hash: "h".into(),
             producer_key: "k".repeat(64),
             kind: "value".into(),
             value,
-            published: vec!["results/models/eq_8_9.json".into()],
+            published: vec![format!("results/models/{}.json", EQ_8_9.id())],
         }
     }
 
@@ -365,11 +413,11 @@ entries:
         let doc = PublishedDocument::from_yaml_str(PUBLISHED).unwrap();
         let a = gains(k_u);
         let ctx = Context::new(&[&a], &[doc]);
-        let entry = ctx.published("eq_8_9").unwrap().clone();
+        let entry = ctx.published(EQ_8_9.id()).unwrap().clone();
         matrix_comparisons(
             &ctx,
             &entry,
-            "eq_8_9",
+            EQ_8_9,
             &[("Kff", "Kff"), ("K", "K")],
             |_, _, _| true,
         )
@@ -388,7 +436,7 @@ entries:
 
     #[test]
     fn largest_miss_names_the_worst_item() {
-        let a = with_largest_miss(Assessment::new(&["eq_8_9"]).with(comparisons(-0.1181)));
+        let a = with_largest_miss(Assessment::new(&[EQ_8_9.id()]).with(comparisons(-0.1181)));
         let note = a.notes.last().unwrap();
         assert!(
             note.starts_with("1 of 3 values") && note.contains("K(1,u)"),
