@@ -4,9 +4,7 @@
 //! eigenvalues of the physical loop and of the PC loop with Kronecker gains
 //! (Eq 8-10).
 
-use super::lateral_model::{
-    nan_if_missing, sort_eigenvalues, sorted_eigenvalues, LateralVehicle,
-};
+use super::lateral_model::{nan_if_missing, sort_eigenvalues, sorted_eigenvalues, LateralVehicle};
 use anyhow::Context;
 use mavpc_engine::{
     InputSpec, Inputs, ModelId, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,

@@ -7,12 +7,12 @@
 //! Figs 8-2…8-8 and Table 8-1; Figs 8-9…8-13 and Table 8-2).
 
 use super::lqr::Controller;
-use super::path_figures::{Drawing, FigureContext};
 pub use super::path_figures::PathFigure;
+use super::path_figures::{Drawing, FigureContext};
 use anyhow::Context;
 use mavpc_aero::missions::{
-    evaluate_mission, parse_mission, Mission, MissionEvaluation, MissionFlight,
-    PcClosedLoopFlight, PointMassFlight, Vehicle,
+    evaluate_mission, parse_mission, Mission, MissionEvaluation, MissionFlight, PcClosedLoopFlight,
+    PointMassFlight, Vehicle,
 };
 use mavpc_engine::{
     FigureId, InputFile, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId,
@@ -328,7 +328,8 @@ impl Step for PathEvaluation {
     fn outputs(p: &PathEvaluationParams) -> Vec<OutputSpec> {
         let ids = ids(p.example);
         let mut out = vec![
-            EVALUATION.output("events, screening, every conditional probability and mission success"),
+            EVALUATION
+                .output("events, screening, every conditional probability and mission success"),
             ids.probabilities
                 .output("every probability of the conditional tree and the mission success"),
             ids.screening

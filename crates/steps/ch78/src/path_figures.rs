@@ -38,10 +38,7 @@ pub(crate) enum Drawing {
     CrossingTime { zone: &'static str },
     /// Figs 7-8/7-12: f(y | x = x_POI) at the POI of `zone`, or (`truncated`)
     /// its part inside the zone renormalized by the zone's probability.
-    LateralPdf {
-        zone: &'static str,
-        truncated: bool,
-    },
+    LateralPdf { zone: &'static str, truncated: bool },
     /// Figs 7-9…7-11: the map with the pdf of y at the POI of `zone`.
     ZonePdf { zone: &'static str },
     /// Figs 8-2/8-9: the zones, the mean path and the screening envelope.
@@ -52,10 +49,7 @@ pub(crate) enum Drawing {
     PositionsOfInterest,
     /// Figs 8-4/8-5: the joint pdf of roll and y at the POI of `zone`, or
     /// (`truncated`) inside the zone and renormalized.
-    JointPdf {
-        zone: &'static str,
-        truncated: bool,
-    },
+    JointPdf { zone: &'static str, truncated: bool },
     /// Figs 8-6…8-8: the node re-simulated (Eq 7-20) from the conflict with
     /// `zone`, with the pdfs of y at the POIs of the later zones.
     Resimulated { zone: &'static str },

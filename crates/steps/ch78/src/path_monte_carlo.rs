@@ -129,9 +129,8 @@ impl Step for PathMonteCarlo {
     fn outputs(p: &PathMonteCarloParams) -> Vec<OutputSpec> {
         let ids = ids(p.example);
         vec![
-            ids.table.output(
-                "every probability from Algorithm 7.2 and from Monte Carlo with intervals",
-            ),
+            ids.table
+                .output("every probability from Algorithm 7.2 and from Monte Carlo with intervals"),
             ids.figure_output("Monte Carlo estimates with intervals against Algorithm 7.2"),
         ]
     }
@@ -176,10 +175,7 @@ impl Step for PathMonteCarlo {
             ids.table,
             comparison_table(&evaluation, &rows, p, n, &notes),
         );
-        out.figure(
-            ids.figure_artifact,
-            comparison_figure(&rows, p, n, &notes),
-        );
+        out.figure(ids.figure_artifact, comparison_figure(&rows, p, n, &notes));
         Ok(out)
     }
 }
@@ -268,9 +264,10 @@ impl Comparison {
     /// Its row of the Monte Carlo table.
     fn row(&self) -> MonteCarloRow {
         let defined = |e: &Estimate| (e.n > 0).then_some(e.probability);
-        let within = self.algorithm.filter(|_| self.at_poi.n > 0).map(|a| {
-            YesNo::from(a >= self.at_poi.lower - 1e-12 && a <= self.at_poi.upper + 1e-12)
-        });
+        let within = self
+            .algorithm
+            .filter(|_| self.at_poi.n > 0)
+            .map(|a| YesNo::from(a >= self.at_poi.lower - 1e-12 && a <= self.at_poi.upper + 1e-12));
         MonteCarloRow {
             probability: self.label.clone(),
             algorithm_7_2: self.algorithm,
