@@ -12,9 +12,15 @@ mod common;
 
 use mavpc_aero::models::ModelArtifact;
 use mavpc_engine::{
-    Engine, InputSpec, Inputs, Outcome, OutputSpec, Outputs, Pipeline, RunOptions, SilentReporter,
-    Step, StepContext,
+    Engine, FigureId, InputSpec, Inputs, ModelId, Outcome, OutputSpec, Outputs, Pipeline,
+    RunOptions, SilentReporter, Step, StepContext, TableId,
 };
+use mavpc_steps_ch78::lateral_model::EQ_8_2;
+use mavpc_steps_ch78::lqr::{EQ_8_9, LQR_DESIGN};
+use mavpc_steps_ch78::path_evaluation::{
+    CHAPTER7_DEMO, COLLISION, FIG_7_12, FIG_7_7, FIG_8_13, FIG_8_2, FIG_8_5, FIG_8_8, SENSING,
+};
+use mavpc_steps_ch78::path_monte_carlo;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -115,15 +121,24 @@ impl Project {
             .outcomes
     }
 
-    fn json(&self, rel: &str) -> serde_json::Value {
+    /// A published model's JSON.
+    fn model(&self, id: ModelId) -> serde_json::Value {
+        let rel = format!("results/models/{}.json", id.id());
         serde_json::from_str(&std::fs::read_to_string(self.dir.join(rel)).unwrap()).unwrap()
     }
 
     /// A published table's CSV as rows of cells (header first).
-    fn csv(&self, id: &str) -> Vec<Vec<String>> {
+    fn csv<R>(&self, id: TableId<R>) -> Vec<Vec<String>> {
+        let id = id.id();
         let text = std::fs::read_to_string(self.dir.join(format!("results/tables/{id}.csv")))
             .unwrap_or_else(|e| panic!("{id}: {e}"));
         text.lines().map(split_csv_line).collect()
+    }
+
+    fn has_figure(&self, id: FigureId) -> bool {
+        self.dir
+            .join(format!("paper_figures/{}.png", id.id()))
+            .exists()
     }
 
     fn published(&self) -> BTreeMap<String, Vec<u8>> {
@@ -179,7 +194,7 @@ fn chapter_8_section_runs_and_reproduces_the_gains() {
     }
 
     // Eq 8-9 against the analysis notes' independently reproduced gains (§3).
-    let eq = project.json("results/models/eq_8_9.json");
+    let eq = project.model(EQ_8_9);
     let kff: Vec<f64> = eq["Kff"]
         .as_array()
         .unwrap()
@@ -204,7 +219,7 @@ fn chapter_8_section_runs_and_reproduces_the_gains() {
         assert!((k(i, j) - want).abs() < 1e-3 * want.abs(), "K[{i},{j}]");
     }
     assert_eq!(eq["states"][8], "psi");
-    let design = project.csv("ch8_lqr_design");
+    let design = project.csv(LQR_DESIGN);
     let value = |q: &str| lookup(&design, q, "value").unwrap();
     assert!(value("care_relative_residual") < 1e-12);
     assert!(value("design_spectral_abscissa_per_s") < 0.0);
@@ -214,26 +229,27 @@ fn chapter_8_section_runs_and_reproduces_the_gains() {
     assert!((value("x_integral_integral") - value("kff_weighted_k_psi")).abs() < 1e-8);
 
     // Eq 8-2: the printed v-column slopes 0.0219, 3.893, 0.0490.
-    let eq82 = project.json("results/models/eq_8_2.json");
+    let eq82 = project.model(EQ_8_2);
     assert!((eq82["A1"][5][4].as_f64().unwrap() - 3.893).abs() < 1e-9);
     assert_eq!(eq82["parameter"]["distribution"]["sd"], 1.0);
 
     // Every example's probability table obeys the chain rule for success and
     // holds probabilities.
-    for id in ["ch7_demo_probabilities", "table_8_1", "table_8_2"] {
-        let t = project.csv(id);
+    for ids in [CHAPTER7_DEMO, COLLISION, SENSING] {
+        let t = project.csv(ids.probabilities);
         assert_eq!(t[0], ["probability", "value"]);
         for row in &t[1..] {
             if let Ok(p) = row[1].parse::<f64>() {
+                let id = ids.probabilities.id();
                 assert!((-1e-9..=1.0 + 1e-9).contains(&p), "{id} {}: {p}", row[0]);
             }
         }
     }
-    let t = project.csv("table_8_2");
+    let t = project.csv(SENSING.probabilities);
     let get = |l: &str| lookup(&t, l, "value").unwrap_or(0.0);
     let partial = get("P(S4 | S2 ∩ S1)") * get("P(S2 | S1)") * get("P(S1)");
     assert!((get("P(partial success)") - partial).abs() < 1e-12);
-    let t = project.csv("ch7_demo_probabilities");
+    let t = project.csv(CHAPTER7_DEMO.probabilities);
     let get = |l: &str| lookup(&t, l, "value").unwrap_or(0.0);
     // Eq 7-16.
     let eq_7_16 =
@@ -241,19 +257,11 @@ fn chapter_8_section_runs_and_reproduces_the_gains() {
             + get("P(RFP | NF2 ∩ NF1)") * get("P(NF2 | NF1)") * get("P(NF1)");
     assert!((get("P(success)") - eq_7_16).abs() < 1e-12);
 
-    for fig in [
-        "fig_7_7", "fig_7_12", "fig_8_2", "fig_8_5", "fig_8_8", "fig_8_13",
-    ] {
-        assert!(
-            project
-                .dir
-                .join(format!("paper_figures/{fig}.png"))
-                .exists(),
-            "{fig}"
-        );
+    for fig in [FIG_7_7, FIG_7_12, FIG_8_2, FIG_8_5, FIG_8_8, FIG_8_13] {
+        assert!(project.has_figure(fig), "{}", fig.id());
     }
     // The Monte Carlo table covers every row of Table 8-1 and success.
-    let mc = project.csv("ch8_collision_monte_carlo");
+    let mc = project.csv(path_monte_carlo::COLLISION.table);
     assert_eq!(mc.len(), 1 + 16);
 }
 
