@@ -4,10 +4,11 @@
 //! and `path_monte_carlo`, and their report assessments.
 
 mod assess;
-mod lateral_model;
-mod lqr;
-mod path_evaluation;
-mod path_monte_carlo;
+pub mod lateral_model;
+pub mod lqr;
+pub mod path_evaluation;
+mod path_figures;
+pub mod path_monte_carlo;
 
 pub use assess::assess;
 pub use lateral_model::{LateralModel, LateralVehicle};
