@@ -155,7 +155,7 @@ struct RowSerializer {
     cells: Vec<Cell>,
 }
 
-impl<'a> ser::Serializer for &'a mut RowSerializer {
+impl ser::Serializer for &mut RowSerializer {
     type Ok = ();
     type Error = RowError;
     type SerializeStruct = Self;
@@ -425,6 +425,15 @@ impl<'de> de::Deserializer<'de> for CellDeserializer<'_> {
         }
     }
 
+    /// A number field reads a missing cell as NaN: a table that travels as
+    /// JSON (to the report) carries its NaN cells as null.
+    fn deserialize_f64<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, RowError> {
+        match self.0 {
+            Cell::Missing => visitor.visit_f64(f64::NAN),
+            _ => self.deserialize_any(visitor),
+        }
+    }
+
     /// Integer fields: the cell's number, if it is whole.
     fn deserialize_u64<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, RowError> {
         match self.0 {
@@ -453,7 +462,7 @@ impl<'de> de::Deserializer<'de> for CellDeserializer<'_> {
     }
 
     serde::forward_to_deserialize_any! {
-        bool i8 i16 i32 i128 u8 u16 u32 u128 f32 f64 char str string
+        bool i8 i16 i32 i128 u8 u16 u32 u128 f32 char str string
         bytes byte_buf unit unit_struct newtype_struct seq tuple
         tuple_struct map struct identifier ignored_any
     }
@@ -543,6 +552,12 @@ mod tests {
         let back: Vec<SlopeRow> = Table::from_rows("t", &rows()).rows().unwrap();
         assert_eq!(back[0], rows()[0]);
         assert!(back[1].slope.is_nan() && back[1].beta_deg.is_none());
+        // Through JSON (as the report receives tables) NaN becomes a missing cell.
+        let json: Table =
+            serde_json::from_value(serde_json::to_value(Table::from_rows("t", &rows())).unwrap())
+                .unwrap();
+        let back: Vec<SlopeRow> = json.rows().unwrap();
+        assert!(back[1].slope.is_nan());
         #[derive(Debug, Deserialize)]
         struct Wrong {
             #[allow(dead_code)]

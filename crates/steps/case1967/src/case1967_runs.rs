@@ -752,7 +752,7 @@ fn figures(
             "Fig {n}: the program of runs has no unstabilised cases of Aircraft {aircraft} at L = {scale} ft"
         );
         out.figure(
-            &format!("case1967_fig_{n}"),
+            format!("case1967_fig_{n}"),
             Figure::grid(
                 format!(
                     "Case (1967) Fig {n}: comparison of coupled and uncoupled response, Aircraft {aircraft}, L = {scale} ft — η = σ_coupled/σ_uncoupled against ν, mean over {} pairs with its 95 % interval and the single-pair spread",

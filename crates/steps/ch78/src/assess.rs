@@ -390,6 +390,13 @@ entries:
         - ['-0.3502']
       K:
         - ['-0.1181', '-0.3737']
+errata:
+  - id: E8.5
+    entry: eq_8_9
+    item: K(1,u)
+    printed: '-0.1181'
+    corrected: '-0.1810'
+    evidence: Digit error.
 ";
 
     fn gains(k_u: f64) -> UpstreamArtifact {
@@ -429,7 +436,7 @@ entries:
         let items: Vec<&str> = c.iter().map(|c| c.item.as_str()).collect();
         assert_eq!(items, ["Kff(1)", "K(1,u)", "K(1,w)"]);
         assert!(c.iter().all(|c| c.within), "{c:?}");
-        assert_eq!(c[1].erratum, Some("E8.5"));
+        assert_eq!(c[1].erratum.as_deref(), Some("E8.5"));
         // The printed digit error itself is not accepted.
         assert!(!comparisons(-0.1181)[1].within);
     }

@@ -18,7 +18,7 @@ use mavpc_numerics::linsys::{
 };
 use mavpc_render::equations::parametric_json;
 use mavpc_render::tables::{Precision, Table};
-use serde::{Deserialize, Deserializer, Serialize};
+use serde::{Deserialize, Serialize};
 
 mavpc_engine::step_params! {
     /// Parameters of `lateral_model`.
@@ -88,15 +88,8 @@ pub struct LateralModeRow {
     pub eigenvalue_re_per_s: f64,
     pub eigenvalue_im_rad_s: f64,
     /// NaN for the neutral heading mode (λ = 0).
-    #[serde(deserialize_with = "nan_if_missing")]
     pub damping_ratio: f64,
     pub natural_frequency_rad_s: f64,
-}
-
-/// Reads a number that may be NaN: a table reaches the report as JSON, where
-/// a NaN cell becomes null, read back as a missing cell.
-pub(super) fn nan_if_missing<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-    Option::<f64>::deserialize(d).map(|x| x.unwrap_or(f64::NAN))
 }
 
 impl Step for LateralModel {

@@ -4,7 +4,7 @@
 //! eigenvalues of the physical loop and of the PC loop with Kronecker gains
 //! (Eq 8-10).
 
-use super::lateral_model::{nan_if_missing, sort_eigenvalues, sorted_eigenvalues, LateralVehicle};
+use super::lateral_model::{sort_eigenvalues, sorted_eigenvalues, LateralVehicle};
 use anyhow::Context;
 use mavpc_engine::{
     InputSpec, Inputs, ModelId, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
@@ -101,7 +101,6 @@ pub struct ClosedLoopEigenvalueRow {
     pub eigenvalue_re_per_s: f64,
     pub eigenvalue_im_rad_s: f64,
     /// NaN for λ = 0.
-    #[serde(deserialize_with = "nan_if_missing")]
     pub damping_ratio: f64,
     pub natural_frequency_rad_s: f64,
 }
