@@ -665,7 +665,7 @@ const S8_TEXT: &str =
 mod tests {
     use super::*;
     use crate::data::tests::case_data;
-    use crate::model::VariantSet;
+    use crate::data::VariantSet;
     use crate::program::program_of_runs;
     use crate::runs::{run_extra_length, run_program, ProgramConfig};
     use crate::simulate::SimulationConfig;

@@ -1,8 +1,8 @@
 //! The rebuilt aircraft data of Case (1967) Appendix A (Table I), the program
-//! constants and the program of runs (Section 4.1), as stored in
+//! constants, the program of runs (Section 4.1) and the readings of the
+//! report's ambiguous items (the variant switches of Eq 2.7), as stored in
 //! `data/case1967/aircraft.yaml`.
 
-use super::model::VariantSet;
 use super::Case1967Error;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -282,6 +282,109 @@ impl CaseData {
     }
 }
 
+/// The p̂_g level (Table IV inconsistency). `Spectral` is the level of the
+/// printed filter, RMS 6.92k0σ̂; `TableIv` multiplies it by 1/√k0, giving
+/// Table IV's printed σ_pg = 6.94√k0m·σ̂ at L = 500 ft and the √k0 law the
+/// report describes for the other scales (a fixed filter gain whose time scale
+/// is changed). `Off` is a diagnostic that removes p̂_g.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PgLevel {
+    Spectral,
+    TableIv,
+    Off,
+}
+
+/// Which t* (seconds per airsecond) converts Case's real-time quantities
+/// (T = 100 s, run lengths): Table I's value (0.262 s, 0.168 s) or b/(2u0)
+/// (0.260 s, 0.150 s). Only Aircraft 2 differs materially.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TimeUnitReading {
+    TableI,
+    SemiSpanOverAirspeed,
+}
+
+/// Rebuilt value or printed reading of C_lαr (they differ for Aircraft 1:
+/// +0.92 rebuilt, −0.92 printed).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DerivativeReading {
+    Rebuilt,
+    AsPrinted,
+}
+
+/// Side-force trim with β0: none (equilibrium φ0 = −C_yβ β0/C_L0) or a
+/// constant y0 = −C_yβ β0 (equilibrium φ0 = 0).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SideForceTrim {
+    None,
+    Y0,
+}
+
+/// The readings of the ambiguous items of the rebuild; `Default` is the
+/// analysis note's default (first option of each switch).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VariantSet {
+    pub pg_level: PgLevel,
+    pub time_unit: TimeUnitReading,
+    pub clar_reading: DerivativeReading,
+    /// C_mα̇ multiplies Dα + Dα_g (true) or only Dα.
+    pub cmadot_on_gust: bool,
+    pub beta0_side_force_trim: SideForceTrim,
+}
+
+impl Default for VariantSet {
+    fn default() -> Self {
+        Self {
+            pg_level: PgLevel::Spectral,
+            time_unit: TimeUnitReading::TableI,
+            clar_reading: DerivativeReading::Rebuilt,
+            cmadot_on_gust: true,
+            beta0_side_force_trim: SideForceTrim::None,
+        }
+    }
+}
+
+impl VariantSet {
+    /// Short label, e.g. `pg=spectral,tstar=table_i,clar=rebuilt,cmadot=gust,trim=none`.
+    pub fn label(&self) -> String {
+        format!(
+            "pg={},tstar={},clar={},cmadot={},trim={}",
+            serde_name(&self.pg_level),
+            serde_name(&self.time_unit),
+            serde_name(&self.clar_reading),
+            if self.cmadot_on_gust {
+                "gust"
+            } else {
+                "no_gust"
+            },
+            serde_name(&self.beta0_side_force_trim)
+        )
+    }
+
+    /// t* in seconds for this reading.
+    pub fn time_unit_s(&self, aircraft: &AircraftData) -> f64 {
+        match self.time_unit {
+            TimeUnitReading::TableI => aircraft.time_unit_tstar_s.value,
+            TimeUnitReading::SemiSpanOverAirspeed => {
+                aircraft.semi_span_ft.value / aircraft.airspeed_fps.value
+            }
+        }
+    }
+}
+
+/// The serde name of a unit enum variant (`table_iv`), so labels and data
+/// files use one spelling.
+fn serde_name<T: Serialize>(value: &T) -> String {
+    serde_json::to_value(value)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_owned))
+        .unwrap_or_default()
+}
+
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
@@ -292,6 +395,15 @@ pub(crate) mod tests {
             "/../../data/case1967/aircraft.yaml"
         )))
         .unwrap()
+    }
+
+    #[test]
+    fn variant_defaults_are_the_notes_and_the_data_files() {
+        assert_eq!(case_data().variants, VariantSet::default());
+        assert_eq!(
+            VariantSet::default().label(),
+            "pg=spectral,tstar=table_i,clar=rebuilt,cmadot=gust,trim=none"
+        );
     }
 
     #[test]

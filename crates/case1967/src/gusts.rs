@@ -10,8 +10,8 @@
 //! Coupled and uncoupled arms, and every case of the same aircraft and scale,
 //! see the same noise: common random numbers.
 
-use super::data::{AircraftData, ProgramData};
-use super::model::{GustInputs, PgLevel};
+use super::data::{AircraftData, PgLevel, ProgramData};
+use super::model::GustInputs;
 use super::Case1967Error;
 use mavpc_numerics::turbulence::filters::{GUST_ANGLE, GUST_ANGLE_RATE, ROLL_RATE_GUST};
 use mavpc_numerics::turbulence::{

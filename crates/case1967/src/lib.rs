@@ -1,10 +1,10 @@
 //! Case (1967): C_L-coupling of the lateral motion of two aircraft in
 //! atmospheric turbulence, rebuilt digitally.
 //!
-//! - [`data`]: Table I, program constants and program of runs (loader for
-//!   `data/case1967/aircraft.yaml`);
-//! - [`model`]: Eq 2.7, coupled and uncoupled, with the variant switches of
-//!   the ambiguous readings, and the ν ↔ C_mα relation (Table III);
+//! - [`data`]: Table I, program constants, program of runs and the readings
+//!   of the ambiguous items (loader for `data/case1967/aircraft.yaml`);
+//! - [`model`]: Eq 2.7, coupled and uncoupled, under those readings, and the
+//!   ν ↔ C_mα relation (Table III);
 //! - [`modes`]: lateral quartic and roots, Tables II and III;
 //! - [`gusts`]: the seeded gust block (filters, correlator, streams);
 //! - [`reference`]: Table IV and the exact (Lyapunov) uncoupled RMS;

@@ -26,7 +26,7 @@
 //! products give first-order forcings C_lαβ β0 A and C_nαβ β0 A. The i_E signs
 //! are those for which Aircraft 2's Dutch roll is stable, as printed.
 
-use super::data::AircraftData;
+use super::data::{AircraftData, DerivativeReading, SideForceTrim, VariantSet};
 use super::Case1967Error;
 use mavpc_numerics::linsys::{Matrix, Vector};
 use nalgebra::SVector;
@@ -42,109 +42,6 @@ pub const YAW_RATE: usize = 4;
 pub const PHI: usize = 5;
 /// Indices of the lateral states (β, p̂, r̂, φ).
 pub const LATERAL: [usize; 4] = [BETA, ROLL_RATE, YAW_RATE, PHI];
-
-/// The p̂_g level (Table IV inconsistency). `Spectral` is the level of the
-/// printed filter, RMS 6.92k0σ̂; `TableIv` multiplies it by 1/√k0, giving
-/// Table IV's printed σ_pg = 6.94√k0m·σ̂ at L = 500 ft and the √k0 law the
-/// report describes for the other scales (a fixed filter gain whose time scale
-/// is changed). `Off` is a diagnostic that removes p̂_g.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum PgLevel {
-    Spectral,
-    TableIv,
-    Off,
-}
-
-/// Which t* (seconds per airsecond) converts Case's real-time quantities
-/// (T = 100 s, run lengths): Table I's value (0.262 s, 0.168 s) or b/(2u0)
-/// (0.260 s, 0.150 s). Only Aircraft 2 differs materially.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TimeUnitReading {
-    TableI,
-    SemiSpanOverAirspeed,
-}
-
-/// Rebuilt value or printed reading of C_lαr (they differ for Aircraft 1:
-/// +0.92 rebuilt, −0.92 printed).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum DerivativeReading {
-    Rebuilt,
-    AsPrinted,
-}
-
-/// Side-force trim with β0: none (equilibrium φ0 = −C_yβ β0/C_L0) or a
-/// constant y0 = −C_yβ β0 (equilibrium φ0 = 0).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SideForceTrim {
-    None,
-    Y0,
-}
-
-/// The readings of the ambiguous items of the rebuild; `Default` is the
-/// analysis note's default (first option of each switch).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct VariantSet {
-    pub pg_level: PgLevel,
-    pub time_unit: TimeUnitReading,
-    pub clar_reading: DerivativeReading,
-    /// C_mα̇ multiplies Dα + Dα_g (true) or only Dα.
-    pub cmadot_on_gust: bool,
-    pub beta0_side_force_trim: SideForceTrim,
-}
-
-impl Default for VariantSet {
-    fn default() -> Self {
-        Self {
-            pg_level: PgLevel::Spectral,
-            time_unit: TimeUnitReading::TableI,
-            clar_reading: DerivativeReading::Rebuilt,
-            cmadot_on_gust: true,
-            beta0_side_force_trim: SideForceTrim::None,
-        }
-    }
-}
-
-impl VariantSet {
-    /// Short label, e.g. `pg=spectral,tstar=table_i,clar=rebuilt,cmadot=gust,trim=none`.
-    pub fn label(&self) -> String {
-        format!(
-            "pg={},tstar={},clar={},cmadot={},trim={}",
-            serde_name(&self.pg_level),
-            serde_name(&self.time_unit),
-            serde_name(&self.clar_reading),
-            if self.cmadot_on_gust {
-                "gust"
-            } else {
-                "no_gust"
-            },
-            serde_name(&self.beta0_side_force_trim)
-        )
-    }
-
-    /// t* in seconds for this reading.
-    pub fn time_unit_s(&self, aircraft: &AircraftData) -> f64 {
-        match self.time_unit {
-            TimeUnitReading::TableI => aircraft.time_unit_tstar_s.value,
-            TimeUnitReading::SemiSpanOverAirspeed => {
-                aircraft.semi_span_ft.value / aircraft.airspeed_fps.value
-            }
-        }
-    }
-}
-
-/// The serde name of a unit enum variant (`table_iv`), so labels and data
-/// files use one spelling.
-fn serde_name<T: Serialize>(value: &T) -> String {
-    serde_json::to_value(value)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_owned))
-        .unwrap_or_default()
-}
 
 /// The settings Case varied between runs that enter the equations.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -438,6 +335,7 @@ impl Eq27Model {
 mod tests {
     use super::*;
     use crate::data::tests::case_data;
+    use crate::data::TimeUnitReading;
 
     fn condition(nu: f64, clphi: f64, beta0: f64) -> FlightCondition {
         FlightCondition {
@@ -445,15 +343,6 @@ mod tests {
             roll_stiffness_clphi: clphi,
             equilibrium_sideslip_rad: beta0,
         }
-    }
-
-    #[test]
-    fn variant_defaults_are_the_notes_and_the_data_files() {
-        assert_eq!(case_data().variants, VariantSet::default());
-        assert_eq!(
-            VariantSet::default().label(),
-            "pg=spectral,tstar=table_i,clar=rebuilt,cmadot=gust,trim=none"
-        );
     }
 
     #[test]

@@ -2,10 +2,8 @@
 //! quartic and roots (Case 1967, Appendix A), Table II (mode characteristics)
 //! and Table III (C_mα for each ν).
 
-use super::data::AircraftData;
-use super::model::{
-    pitch_stiffness_for_nu, short_period_frequency, Eq27Model, FlightCondition, VariantSet,
-};
+use super::data::{AircraftData, VariantSet};
+use super::model::{pitch_stiffness_for_nu, short_period_frequency, Eq27Model, FlightCondition};
 use super::Case1967Error;
 use mavpc_numerics::linsys::{damping_ratio, eigen, Complex, Matrix};
 use serde::{Deserialize, Serialize};

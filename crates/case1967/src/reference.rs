@@ -2,9 +2,9 @@
 //! stationary RMS of the uncoupled model from the Lyapunov equation, both
 //! stationary and about Case's 100 s running mean.
 
-use super::data::{AircraftData, ProgramData};
+use super::data::{AircraftData, PgLevel, ProgramData, VariantSet};
 use super::gusts::{roll_gust_gain, GustFilterBank, GustScaling};
-use super::model::{Eq27Model, FlightCondition, PgLevel, VariantSet};
+use super::model::{Eq27Model, FlightCondition};
 use super::response::{ResponseSet, Variable};
 use super::Case1967Error;
 use mavpc_numerics::linsys::{lyapunov, Matrix};

@@ -7,9 +7,8 @@
 //! on scheduling, and all cases of one aircraft and scale share their samples
 //! (common random numbers across ν, ρ, C_lφ, β0 and variant sets).
 
-use super::data::CaseData;
+use super::data::{CaseData, VariantSet};
 use super::gusts::SampleKind;
-use super::model::VariantSet;
 use super::program::RunCase;
 use super::response::ResponseSet;
 use super::simulate::{PairOutcome, Simulation, SimulationConfig};

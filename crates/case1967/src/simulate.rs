@@ -14,12 +14,12 @@
 //! - batch variances over consecutive batches (long runs);
 //! - the peak |deviation| after the burn-in.
 
-use super::data::{AircraftData, CaseData};
+use super::data::{AircraftData, CaseData, VariantSet};
 use super::gusts::{
     scale_ft_key, GustFilterBank, GustSampleId, GustScaling, SampleKind, UnitGust,
     UnitGustGenerator,
 };
-use super::model::{Eq27Model, GustInputs, State, VariantSet};
+use super::model::{Eq27Model, GustInputs, State};
 use super::program::RunCase;
 use super::response::{ResponseSet, Variable};
 use super::Case1967Error;

@@ -2,9 +2,8 @@
 //! limits of the coupling, determinism, and the whole program.
 
 use super::data::tests::case_data;
-use super::data::CaseData;
+use super::data::{CaseData, DerivativeReading, PgLevel, VariantSet};
 use super::gusts::SampleKind;
-use super::model::{DerivativeReading, PgLevel, VariantSet};
 use super::program::{program_of_runs, RunCase};
 use super::reference::{uncoupled_rms, ReferenceCase};
 use super::response::Variable;

@@ -9,8 +9,7 @@
 //! an edit that leaves the data unchanged (a comment) stops there.
 
 use crate::figures::{spectrum_curves, SpectrumPoint};
-use mavpc_case1967::data::{AircraftData, CaseData, Recovered};
-use mavpc_case1967::model::{PgLevel, VariantSet};
+use mavpc_case1967::data::{AircraftData, CaseData, PgLevel, Recovered, VariantSet};
 use mavpc_case1967::modes::{lateral_modes, table_2, table_3};
 use mavpc_case1967::reference::{table_4, uncoupled_rms, ReferenceCase, UncoupledRms};
 use mavpc_case1967::response::Variable;

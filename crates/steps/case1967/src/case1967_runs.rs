@@ -16,9 +16,8 @@ use crate::figures::{
     eta_ratio_versus_correlation, eta_versus_nu, sigma_alpha_versus_nu, EtaPoint, EtaSeries,
 };
 use mavpc_case1967::claims::evaluate_claims;
-use mavpc_case1967::data::CaseData;
-use mavpc_case1967::model::{
-    DerivativeReading, PgLevel, SideForceTrim, TimeUnitReading, VariantSet,
+use mavpc_case1967::data::{
+    CaseData, DerivativeReading, PgLevel, SideForceTrim, TimeUnitReading, VariantSet,
 };
 use mavpc_case1967::program::{program_of_runs, Program, RunCase};
 use mavpc_case1967::reference::{uncoupled_rms, ReferenceCase};

@@ -288,8 +288,7 @@ pub fn eta_ratio_versus_correlation(result: &ProgramResult, measure: Measure) ->
 #[cfg(test)]
 mod tests {
     use super::*;
-    use mavpc_case1967::data::CaseData;
-    use mavpc_case1967::model::VariantSet;
+    use mavpc_case1967::data::{CaseData, VariantSet};
     use mavpc_case1967::program::program_of_runs;
     use mavpc_case1967::runs::{run_program, ProgramConfig};
     use mavpc_case1967::simulate::SimulationConfig;
