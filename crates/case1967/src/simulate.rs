@@ -387,6 +387,98 @@ pub struct Simulation<'d> {
     pub base_seed: u64,
 }
 
+/// The RK4 time grid of one sample: step 2h (asec), t* (s) and the number
+/// of steps.
+#[derive(Debug, Clone, Copy)]
+struct TimeGrid {
+    step_asec: f64,
+    t_star_s: f64,
+    steps: usize,
+}
+
+impl TimeGrid {
+    /// The time in seconds after `k` steps.
+    fn time_s(&self, k: usize) -> f64 {
+        k as f64 * self.step_asec * self.t_star_s
+    }
+}
+
+/// The arms advanced on one gust sample: the coupled arm of every case and
+/// the distinct uncoupled arms.
+struct Arms {
+    coupled: Vec<Arm>,
+    uncoupled: Vec<Arm>,
+    /// The index in `uncoupled` of each case's uncoupled arm.
+    uncoupled_of: Vec<usize>,
+}
+
+impl Arms {
+    fn all_mut(&mut self) -> impl Iterator<Item = &mut Arm> {
+        self.coupled.iter_mut().chain(self.uncoupled.iter_mut())
+    }
+}
+
+/// The recorded steps: their times and unit gusts.
+#[derive(Default)]
+struct Recording {
+    times_s: Vec<f64>,
+    gusts: Vec<UnitGust>,
+}
+
+/// The first of `cases`, which must all be of one aircraft and scale (a gust
+/// sample serves one).
+fn one_aircraft_and_scale<'c>(cases: &[&'c RunCase]) -> Result<&'c RunCase, Case1967Error> {
+    let first = *cases.first().ok_or(Case1967Error::InvalidSetting {
+        name: "cases",
+        reason: "expected at least one case".into(),
+    })?;
+    if let Some(c) = cases
+        .iter()
+        .find(|c| c.aircraft != first.aircraft || c.scale_ft != first.scale_ft)
+    {
+        return Err(Case1967Error::InvalidSetting {
+            name: "cases",
+            reason: format!(
+                "a gust sample serves one aircraft and scale; {} differs from {}",
+                c.id, first.id
+            ),
+        });
+    }
+    Ok(first)
+}
+
+/// The time history of `case` from the histories of its coupled arm and its
+/// (shared) uncoupled arm, if they were recorded; the uncoupled α is the
+/// coupled one.
+fn case_history(
+    case: &RunCase,
+    coupled: &Arm,
+    uncoupled: &Arm,
+    recording: &Recording,
+) -> Option<TimeHistory> {
+    let (ch, uh) = (coupled.history.as_ref()?, uncoupled.history.as_ref()?);
+    let mut uh = uh.clone();
+    uh.response.alpha.clone_from(&ch.response.alpha);
+    uh.running_mean.alpha.clone_from(&ch.running_mean.alpha);
+    uh.running_variance
+        .alpha
+        .clone_from(&ch.running_variance.alpha);
+    let gusts: Vec<GustInputs> = recording
+        .gusts
+        .iter()
+        .map(|g| coupled.scaling.apply(g))
+        .collect();
+    Some(TimeHistory {
+        case_id: case.id.clone(),
+        time_s: recording.times_s.clone(),
+        alpha_g: gusts.iter().map(|g| g.alpha_g).collect(),
+        beta_g: gusts.iter().map(|g| g.beta_g).collect(),
+        p_g: gusts.iter().map(|g| g.p_g).collect(),
+        coupled: ch.clone(),
+        uncoupled: uh,
+    })
+}
+
 impl Simulation<'_> {
     /// Advances every case in `cases` (all of one aircraft and scale) for
     /// `duration_s` seconds on gust sample (`kind`, `index`), recording
@@ -405,22 +497,7 @@ impl Simulation<'_> {
         duration_s: f64,
         record_every: Option<usize>,
     ) -> Result<SampleOutcome, Case1967Error> {
-        let first = cases.first().ok_or(Case1967Error::InvalidSetting {
-            name: "cases",
-            reason: "expected at least one case".into(),
-        })?;
-        if let Some(c) = cases
-            .iter()
-            .find(|c| c.aircraft != first.aircraft || c.scale_ft != first.scale_ft)
-        {
-            return Err(Case1967Error::InvalidSetting {
-                name: "cases",
-                reason: format!(
-                    "a gust sample serves one aircraft and scale; {} differs from {}",
-                    c.id, first.id
-                ),
-            });
-        }
+        let first = one_aircraft_and_scale(cases)?;
         let aircraft = self.data.aircraft(first.aircraft)?;
         let sample = GustSampleId {
             kind,
@@ -432,15 +509,34 @@ impl Simulation<'_> {
         let k0 = aircraft.break_frequency_k0(first.scale_ft);
         let h = self.config.gust_step_asec(k0);
         let step = 2.0 * h;
-        let n_steps = (duration_s / t_star / step).round() as usize;
+        let grid = TimeGrid {
+            step_asec: step,
+            t_star_s: t_star,
+            steps: (duration_s / t_star / step).round() as usize,
+        };
         let bank = GustFilterBank::new(k0, h)?;
+        let mut arms = self.arms(aircraft, cases, grid, record_every.is_some())?;
+        let recording = self.advance(&mut arms, &bank, sample, grid, record_every);
+        Ok(self.outcome(cases, &arms, sample, grid.time_s(grid.steps), &recording))
+    }
 
-        let record = record_every.is_some();
-        let mut coupled = Vec::with_capacity(cases.len());
-        let mut uncoupled: Vec<Arm> = Vec::new();
-        let mut uncoupled_of = Vec::with_capacity(cases.len());
+    /// The coupled arm of every case and the distinct uncoupled arms (see
+    /// [`Simulation::run_sample`]).
+    fn arms(
+        &self,
+        aircraft: &AircraftData,
+        cases: &[&RunCase],
+        grid: TimeGrid,
+        record: bool,
+    ) -> Result<Arms, Case1967Error> {
+        let (step, t_star) = (grid.step_asec, grid.t_star_s);
+        let mut arms = Arms {
+            coupled: Vec::with_capacity(cases.len()),
+            uncoupled: Vec::new(),
+            uncoupled_of: Vec::with_capacity(cases.len()),
+        };
         for case in cases {
-            coupled.push(self.arm(
+            arms.coupled.push(self.arm(
                 aircraft,
                 case,
                 self.config.coupled_kappa,
@@ -449,43 +545,72 @@ impl Simulation<'_> {
                 record,
             )?);
             let candidate = self.arm(aircraft, case, 0.0, step, t_star, record)?;
-            match uncoupled
+            match arms
+                .uncoupled
                 .iter()
                 .position(|u| u.same_uncoupled_lateral(&candidate))
             {
-                Some(i) => uncoupled_of.push(i),
+                Some(i) => arms.uncoupled_of.push(i),
                 None => {
-                    uncoupled_of.push(uncoupled.len());
-                    uncoupled.push(candidate);
+                    arms.uncoupled_of.push(arms.uncoupled.len());
+                    arms.uncoupled.push(candidate);
                 }
             }
         }
-        let (mut recorded_times, mut recorded_gusts) = (Vec::new(), Vec::new());
+        Ok(arms)
+    }
 
-        let mut generator = UnitGustGenerator::new(&bank, sample.rng(self.base_seed));
+    /// Advances every arm over the grid on the unit gusts of `sample`,
+    /// recording every `record_every`-th step if asked.
+    fn advance(
+        &self,
+        arms: &mut Arms,
+        bank: &GustFilterBank,
+        sample: GustSampleId,
+        grid: TimeGrid,
+        record_every: Option<usize>,
+    ) -> Recording {
+        let mut recording = Recording::default();
+        let mut generator = UnitGustGenerator::new(bank, sample.rng(self.base_seed));
         let mut start = generator.current();
-        for k in 0..n_steps {
+        for k in 0..grid.steps {
             let unit = [start, generator.advance(), generator.advance()];
-            let time_s = (k + 1) as f64 * step * t_star;
+            let time_s = grid.time_s(k + 1);
             let plain = time_s > self.config.burn_in_s;
-            for arm in coupled.iter_mut().chain(uncoupled.iter_mut()) {
-                arm.step(&unit, step, time_s, plain, &self.config.divergence);
+            for arm in arms.all_mut() {
+                arm.step(
+                    &unit,
+                    grid.step_asec,
+                    time_s,
+                    plain,
+                    &self.config.divergence,
+                );
             }
             if record_every.is_some_and(|n| k % n.max(1) == 0) {
-                for arm in coupled.iter_mut().chain(uncoupled.iter_mut()) {
+                for arm in arms.all_mut() {
                     arm.record_history();
                 }
-                recorded_times.push(time_s);
-                recorded_gusts.push(unit[2]);
+                recording.times_s.push(time_s);
+                recording.gusts.push(unit[2]);
             }
             start = unit[2];
         }
+        recording
+    }
 
-        let duration_s = n_steps as f64 * step * t_star;
+    /// Every case's pair outcome, and its time history if recorded.
+    fn outcome(
+        &self,
+        cases: &[&RunCase],
+        arms: &Arms,
+        sample: GustSampleId,
+        duration_s: f64,
+        recording: &Recording,
+    ) -> SampleOutcome {
         let mut pairs = Vec::with_capacity(cases.len());
         let mut histories = Vec::new();
-        for ((case, c), &u) in cases.iter().zip(&coupled).zip(&uncoupled_of) {
-            let u = &uncoupled[u];
+        for ((case, c), &u) in cases.iter().zip(&arms.coupled).zip(&arms.uncoupled_of) {
+            let u = &arms.uncoupled[u];
             let coupled_outcome = c.meters.outcome(c.divergence);
             let mut uncoupled_outcome = u.meters.outcome(u.divergence);
             with_alpha_of(&mut uncoupled_outcome, &coupled_outcome);
@@ -497,27 +622,9 @@ impl Simulation<'_> {
                 coupled: coupled_outcome,
                 uncoupled: uncoupled_outcome,
             });
-            if let (Some(ch), Some(uh)) = (&c.history, &u.history) {
-                let mut uh = uh.clone();
-                uh.response.alpha.clone_from(&ch.response.alpha);
-                uh.running_mean.alpha.clone_from(&ch.running_mean.alpha);
-                uh.running_variance
-                    .alpha
-                    .clone_from(&ch.running_variance.alpha);
-                let gusts: Vec<GustInputs> =
-                    recorded_gusts.iter().map(|g| c.scaling.apply(g)).collect();
-                histories.push(TimeHistory {
-                    case_id: case.id.clone(),
-                    time_s: recorded_times.clone(),
-                    alpha_g: gusts.iter().map(|g| g.alpha_g).collect(),
-                    beta_g: gusts.iter().map(|g| g.beta_g).collect(),
-                    p_g: gusts.iter().map(|g| g.p_g).collect(),
-                    coupled: ch.clone(),
-                    uncoupled: uh,
-                });
-            }
+            histories.extend(case_history(case, c, u, recording));
         }
-        Ok(SampleOutcome { pairs, histories })
+        SampleOutcome { pairs, histories }
     }
 
     fn arm(
