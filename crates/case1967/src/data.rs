@@ -376,9 +376,9 @@ impl VariantSet {
     }
 }
 
-/// The serde name of a unit enum variant (`table_iv`), so labels and data
-/// files use one spelling.
-fn serde_name<T: Serialize>(value: &T) -> String {
+/// The serde name of a unit enum variant (`table_iv`), so labels, tables and
+/// data files use one spelling.
+pub fn serde_name<T: Serialize>(value: &T) -> String {
     serde_json::to_value(value)
         .ok()
         .and_then(|v| v.as_str().map(str::to_owned))

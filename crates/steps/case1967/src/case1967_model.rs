@@ -8,15 +8,22 @@
 //! `case1967_runs` simulates: the data file is parsed and checked once, and
 //! an edit that leaves the data unchanged (a comment) stops there.
 
-use crate::figures::{spectrum_curves, SpectrumPoint};
-use mavpc_case1967::data::{AircraftData, CaseData, PgLevel, Recovered, VariantSet};
-use mavpc_case1967::modes::{lateral_modes, table_2, table_3};
-use mavpc_case1967::reference::{table_4, uncoupled_rms, ReferenceCase, UncoupledRms};
+use crate::figures::{physical, spectrum_curves, SpectrumPoint};
+use mavpc_case1967::data::{
+    AircraftData, CaseData, Confidence, PgLevel, Recovered, VariantSet, WholeDerivative,
+};
+use mavpc_case1967::model::FlightCondition;
+use mavpc_case1967::modes::{lateral_modes, table_2, table_3, ModeCharacteristics};
+use mavpc_case1967::reference::{
+    table_4, uncoupled_rms, GustInputRms, ReferenceCase, UncoupledRms,
+};
 use mavpc_case1967::response::Variable;
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_engine::{
+    FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
+};
 use mavpc_numerics::turbulence::{mean_square_1d, IsotropicSpectrum, WavenumberCutoff};
 use mavpc_render::figures::{Dash, Figure, Legend, Panel, Series};
-use mavpc_render::tables::{Cell, Precision, Table};
+use mavpc_render::tables::{Precision, Table};
 use serde::{Deserialize, Serialize};
 
 mavpc_engine::step_params! {
@@ -43,6 +50,130 @@ pub struct Case1967ModelArtifact {
     pub data: CaseData,
 }
 
+/// The validated aircraft data and program of runs, for `case1967_runs`.
+pub const MODEL: ValueId<Case1967ModelArtifact> = ValueId::new("model");
+/// Table I, rebuilt, with confidence labels.
+pub const TABLE_1: TableId<Table1Row> = TableId::new("case1967_table_1");
+/// Table II: the lateral mode characteristics.
+pub const TABLE_2: TableId<ModeRow> = TableId::new("case1967_table_2");
+/// The lateral roots (Appendix A), with and without roll stiffness.
+pub const LATERAL_ROOTS: TableId<LateralRootRow> = TableId::new("case1967_lateral_roots");
+/// The lateral characteristic quartic in (10k1) (Appendix A).
+pub const LATERAL_QUARTIC: TableId<QuarticRow> = TableId::new("case1967_lateral_quartic");
+/// Table III: C_mα for each ν.
+pub const TABLE_3: TableId<Table3Row> = TableId::new("case1967_table_3");
+/// Table IV: the RMS values of the gust inputs.
+pub const TABLE_4: TableId<GustInputRow> = TableId::new("case1967_table_4");
+/// The shaping filters against the exact spectra (Appendix C).
+pub const FILTER_RMS: TableId<FilterRow> = TableId::new("case1967_filter_rms");
+/// The exact (Lyapunov) uncoupled lateral RMS.
+pub const UNCOUPLED_RMS: TableId<UncoupledRmsRow> = TableId::new("case1967_uncoupled_rms");
+/// The exact short-period σ_α (Fig 13 reference).
+pub const SIGMA_ALPHA: TableId<SigmaAlphaRow> = TableId::new("case1967_sigma_alpha");
+/// Fig 1: the α_g/β_g spectrum.
+pub const FIG_1: FigureId = FigureId::new("case1967_fig_1");
+/// Fig 2: the spanwise-gradient spectrum.
+pub const FIG_2: FigureId = FigureId::new("case1967_fig_2");
+
+/// One quantity of Table I for both aircraft, with its confidence labels
+/// (C confirmed, R read, I inferred, U an assumption).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Table1Row {
+    pub quantity: String,
+    pub aircraft_1: f64,
+    pub aircraft_2: f64,
+    pub confidence_1: Confidence,
+    pub confidence_2: Confidence,
+}
+
+/// One characteristic of a lateral mode (Table II), in airseconds and seconds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModeRow {
+    pub mode: String,
+    /// `t_half` or `k1_DR`.
+    pub quantity: String,
+    pub aircraft_1_asec: f64,
+    pub aircraft_1_s: f64,
+    pub aircraft_2_asec: f64,
+    pub aircraft_2_s: f64,
+}
+
+/// One lateral mode's root k1 = Re ± i·Im (rad/asec).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LateralRootRow {
+    pub aircraft: u64,
+    pub roll_stiffness_clphi: f64,
+    /// `spiral`, `roll`, `dutch_roll` or `roll_spiral`.
+    pub mode: String,
+    pub real_rad_per_asec: f64,
+    pub imag_rad_per_asec: f64,
+}
+
+/// The lateral quartic (10k1)⁴ + c1(10k1)³ + c2(10k1)² + c3(10k1) + c4.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct QuarticRow {
+    pub aircraft: u64,
+    pub roll_stiffness_clphi: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+}
+
+/// One ν of Table III.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Table3Row {
+    pub aircraft: u64,
+    pub nu: f64,
+    pub c_m_alpha: f64,
+    pub static_margin_pct_chord: f64,
+    pub short_period_frequency_rad_per_asec: f64,
+    pub short_period_damping_ratio: f64,
+    pub nu_with_model_dutch_roll: f64,
+}
+
+/// One quantity of Table IV for both aircraft.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GustInputRow {
+    pub quantity: String,
+    pub aircraft_1: f64,
+    pub aircraft_2: f64,
+}
+
+/// One filter figure of Appendix C against the exact spectrum's, if it has one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FilterRow {
+    pub quantity: String,
+    pub filter: f64,
+    pub exact: Option<f64>,
+}
+
+/// The exact uncoupled RMS of one lateral variable, stationary and about
+/// Case's running mean, in model and physical units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UncoupledRmsRow {
+    pub aircraft: u64,
+    pub scale_ft: f64,
+    pub roll_stiffness_clphi: f64,
+    pub pg_level: PgLevel,
+    pub variable: String,
+    pub stationary_model_units: f64,
+    pub about_running_mean_model_units: f64,
+    pub stationary_physical: f64,
+    pub about_running_mean_physical: f64,
+    pub physical_unit: String,
+}
+
+/// The exact short-period σ_α of one aircraft, scale and ν.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SigmaAlphaRow {
+    pub aircraft: u64,
+    pub scale_ft: f64,
+    pub nu: f64,
+    pub sigma_alpha_rad: f64,
+    pub sigma_alpha_about_running_mean_rad: f64,
+}
+
 /// Spanwise cut-off k2′/k0 of Case's filters (Appendix C: "k2′ = 50 k0").
 const SPANWISE_CUTOFF_OVER_K0: f64 = 50.0;
 
@@ -63,45 +194,21 @@ impl Step for Case1967Model {
 
     fn outputs(_: &Case1967ModelParams) -> Vec<OutputSpec> {
         vec![
-            OutputSpec::internal(
-                "model",
-                "the validated aircraft data and program of runs, for case1967_runs",
-            ),
-            OutputSpec::table("case1967_table_1", "rebuilt Table I with confidence labels"),
-            OutputSpec::table(
-                "case1967_table_2",
-                "lateral mode characteristics (Table II)",
-            ),
-            OutputSpec::table(
-                "case1967_lateral_roots",
-                "lateral roots, control fixed, with and without roll stiffness",
-            ),
-            OutputSpec::table(
-                "case1967_lateral_quartic",
-                "lateral characteristic quartic in (10k1), as Case prints it",
-            ),
-            OutputSpec::table("case1967_table_3", "C_mα for each ν (Table III)"),
-            OutputSpec::table("case1967_table_4", "gust input RMS values (Table IV)"),
-            OutputSpec::table(
-                "case1967_filter_rms",
-                "shaping filters against the exact spectra (Appendix C figures)",
-            ),
-            OutputSpec::table(
-                "case1967_uncoupled_rms",
-                "exact uncoupled lateral RMS, stationary and about the 100 s running mean",
-            ),
-            OutputSpec::table(
-                "case1967_sigma_alpha",
-                "exact short-period RMS α for every ν and scale (Fig 13 reference)",
-            ),
-            OutputSpec::figure(
-                "case1967_fig_1",
+            MODEL.output("the validated aircraft data and program of runs, for case1967_runs"),
+            TABLE_1.output("rebuilt Table I with confidence labels"),
+            TABLE_2.output("lateral mode characteristics (Table II)"),
+            LATERAL_ROOTS.output("lateral roots, control fixed, with and without roll stiffness"),
+            LATERAL_QUARTIC.output("lateral characteristic quartic in (10k1), as Case prints it"),
+            TABLE_3.output("C_mα for each ν (Table III)"),
+            TABLE_4.output("gust input RMS values (Table IV)"),
+            FILTER_RMS.output("shaping filters against the exact spectra (Appendix C figures)"),
+            UNCOUPLED_RMS
+                .output("exact uncoupled lateral RMS, stationary and about the 100 s running mean"),
+            SIGMA_ALPHA.output("exact short-period RMS α for every ν and scale (Fig 13 reference)"),
+            FIG_1.output(
                 "α_g/β_g spectrum: k2′ = 50k0, k2′ = ∞ and the simulated (filter) spectrum",
             ),
-            OutputSpec::figure(
-                "case1967_fig_2",
-                "spanwise-gradient spectrum Φ_y: exact and simulated (filter)",
-            ),
+            FIG_2.output("spanwise-gradient spectrum Φ_y: exact and simulated (filter)"),
         ]
     }
 
@@ -109,7 +216,7 @@ impl Step for Case1967Model {
         let file = inputs.file("aircraft")?;
         let data = CaseData::from_yaml_str(file.text()?)
             .map_err(|e| anyhow::anyhow!("{}: {e}", file.path))?;
-        let context = |what: &str| format!("{}: {what}", file.path);
+        let in_file = |e: String| anyhow::anyhow!("{}: {e}", file.path);
         let aircraft = [
             aircraft(&data, 1, &file.path)?,
             aircraft(&data, 2, &file.path)?,
@@ -122,41 +229,34 @@ impl Step for Case1967Model {
         );
 
         let mut out = Outputs::new();
-        out.table("case1967_table_1", table_1(&aircraft, &data, &note));
+        out.table(TABLE_1, table_1(&aircraft, &data, &note));
         out.table(
-            "case1967_table_2",
-            mode_table(&aircraft, &variants, &note).map_err(|e| anyhow::anyhow!(context(&e)))?,
+            TABLE_2,
+            mode_table(&aircraft, &variants, &note).map_err(in_file)?,
         );
-        let (roots, quartic) = root_tables(&aircraft, &data, &variants, &note)
-            .map_err(|e| anyhow::anyhow!(context(&e)))?;
-        out.table("case1967_lateral_roots", roots);
-        out.table("case1967_lateral_quartic", quartic);
+        let (roots, quartic) = root_tables(&aircraft, &data, &variants, &note).map_err(in_file)?;
+        out.table(LATERAL_ROOTS, roots);
+        out.table(LATERAL_QUARTIC, quartic);
         out.table(
-            "case1967_table_3",
-            pitch_stiffness_table(&aircraft, &variants, &note)
-                .map_err(|e| anyhow::anyhow!(context(&e)))?,
+            TABLE_3,
+            pitch_stiffness_table(&aircraft, &variants, &note).map_err(in_file)?,
         );
         out.table(
-            "case1967_table_4",
-            gust_table(&aircraft, &data, &note).map_err(|e| anyhow::anyhow!(context(&e)))?,
+            TABLE_4,
+            gust_table(&aircraft, &data, &note).map_err(in_file)?,
         );
-        out.table("case1967_filter_rms", filter_table(&data, &note)?);
-        let (lateral, alpha) =
-            reference_tables(&data, &variants, &note).map_err(|e| anyhow::anyhow!(context(&e)))?;
-        out.table("case1967_uncoupled_rms", lateral);
-        out.table("case1967_sigma_alpha", alpha);
-        let [lo1, hi1] = p.fig_1_range_k0;
-        let [lo2, hi2] = p.fig_2_range_k0;
-        out.figure(
-            "case1967_fig_1",
-            figure_1(&spectrum_curves(lo1, hi1, p.spectrum_points)?, [lo1, hi1]),
+        out.table(FILTER_RMS, filter_table(&data, &note)?);
+        out.table(
+            UNCOUPLED_RMS,
+            uncoupled_rms_table(&data, &variants, &note).map_err(in_file)?,
         );
-        out.figure(
-            "case1967_fig_2",
-            figure_2(&spectrum_curves(lo2, hi2, p.spectrum_points)?, [lo2, hi2]),
+        out.table(
+            SIGMA_ALPHA,
+            sigma_alpha_table(&data, &variants, &note).map_err(in_file)?,
         );
+        spectrum_figures(&mut out, p)?;
         out.value(
-            "model",
+            MODEL,
             &Case1967ModelArtifact {
                 source: file.path.clone(),
                 data,
@@ -171,27 +271,42 @@ fn aircraft<'d>(data: &'d CaseData, id: u8, path: &str) -> anyhow::Result<&'d Ai
         .map_err(|e| anyhow::anyhow!("{path}: {e} (the Case tables need aircraft 1 and 2)"))
 }
 
-fn confidence(r: &Recovered) -> Cell {
-    format!("{:?}", r.confidence).into()
+/// A Table I row of two recovered values.
+fn recovered_row(quantity: String, a: &Recovered, b: &Recovered) -> Table1Row {
+    Table1Row {
+        quantity,
+        aircraft_1: a.value,
+        aircraft_2: b.value,
+        confidence_1: a.confidence,
+        confidence_2: b.confidence,
+    }
 }
 
 /// Table I: every recovered value of both aircraft with its confidence label.
 fn table_1(aircraft: &[&AircraftData; 2], data: &CaseData, note: &str) -> Table {
-    let mut t = Table::new(
+    let mut rows = recovered_rows(aircraft);
+    let k0 = |a: &AircraftData| a.break_frequency_k0(data.program.reference_scale_ft.value);
+    rows.push(Table1Row {
+        quantity: format!("k0m (L = {} ft)", data.program.reference_scale_ft.value),
+        aircraft_1: k0(aircraft[0]),
+        aircraft_2: k0(aircraft[1]),
+        confidence_1: Confidence::C,
+        confidence_2: Confidence::C,
+    });
+    rows.extend(whole_derivative_rows(aircraft));
+    TABLE_1.table(
         "Case (1967) Table I, rebuilt: aircraft data (derivatives per rad, rates non-dimensional, cross-coupling derivatives per rad of α)",
-        &[
-            "quantity",
-            "aircraft_1",
-            "aircraft_2",
-            "confidence_1",
-            "confidence_2",
-        ],
+        &rows,
     )
     .with_precision("aircraft_1", Precision::Significant(4))
     .with_precision("aircraft_2", Precision::Significant(4))
     .note(note)
     .note("Confidence: C confirmed by an independent calculation, R read, I inferred, U an assumption.")
-    .note("The rebuilt A1 C_l_alpha_r and the intercept of the A1 C_l_r' form have the opposite sign to the printed readings (the data file gives the evidence; the C_lαr sign is a variant switch of the runs).");
+    .note("The rebuilt A1 C_l_alpha_r and the intercept of the A1 C_l_r' form have the opposite sign to the printed readings (the data file gives the evidence; the C_lαr sign is a variant switch of the runs).")
+}
+
+/// The rows of Table I that are recovered values of the data file.
+fn recovered_rows(aircraft: &[&AircraftData; 2]) -> Vec<Table1Row> {
     type Get = fn(&AircraftData) -> &Recovered;
     let rows: [(&str, Get); 31] = [
         ("W/S", |a| &a.wing_loading_psf),
@@ -228,25 +343,15 @@ fn table_1(aircraft: &[&AircraftData; 2], data: &CaseData, note: &str) -> Table 
             &a.nu_reference_dutch_roll_frequency_rad_per_asec
         }),
     ];
-    for (label, get) in rows {
-        let (a, b) = (get(aircraft[0]), get(aircraft[1]));
-        t.push(vec![
-            label.into(),
-            a.value.into(),
-            b.value.into(),
-            confidence(a),
-            confidence(b),
-        ]);
-    }
-    let k0 = |a: &AircraftData| a.break_frequency_k0(data.program.reference_scale_ft.value);
-    t.push(vec![
-        format!("k0m (L = {} ft)", data.program.reference_scale_ft.value).into(),
-        k0(aircraft[0]).into(),
-        k0(aircraft[1]).into(),
-        "C".into(),
-        "C".into(),
-    ]);
-    type Whole = fn(&AircraftData) -> &mavpc_case1967::data::WholeDerivative;
+    rows.iter()
+        .map(|(label, get)| recovered_row((*label).into(), get(aircraft[0]), get(aircraft[1])))
+        .collect()
+}
+
+/// The rows of Table I that are the C_L polynomials of the whole (primed)
+/// derivatives (Eq 2.2): constant, C_L and C_L² coefficients.
+fn whole_derivative_rows(aircraft: &[&AircraftData; 2]) -> Vec<Table1Row> {
+    type Whole = fn(&AircraftData) -> &WholeDerivative;
     let whole: [(&str, Whole); 5] = [
         ("C_l_beta'", |a| &a.whole_derivatives.c_l_beta),
         ("C_l_r'", |a| &a.whole_derivatives.c_l_r),
@@ -254,6 +359,7 @@ fn table_1(aircraft: &[&AircraftData; 2], data: &CaseData, note: &str) -> Table 
         ("C_n_p'", |a| &a.whole_derivatives.c_n_p),
         ("C_n_r'", |a| &a.whole_derivatives.c_n_r),
     ];
+    let mut rows = Vec::new();
     for (label, get) in whole {
         let (a, b) = (get(aircraft[0]), get(aircraft[1]));
         let parts: [(&str, f64, f64); 3] = [
@@ -261,17 +367,15 @@ fn table_1(aircraft: &[&AircraftData; 2], data: &CaseData, note: &str) -> Table 
             ("C_L coefficient", a.linear, b.linear),
             ("C_L^2 coefficient", a.quadratic, b.quadratic),
         ];
-        for (part, x, y) in parts {
-            t.push(vec![
-                format!("{label} {part}").into(),
-                x.into(),
-                y.into(),
-                format!("{:?}", a.confidence).into(),
-                format!("{:?}", b.confidence).into(),
-            ]);
-        }
+        rows.extend(parts.into_iter().map(|(part, x, y)| Table1Row {
+            quantity: format!("{label} {part}"),
+            aircraft_1: x,
+            aircraft_2: y,
+            confidence_1: a.confidence,
+            confidence_2: b.confidence,
+        }));
     }
-    t
+    rows
 }
 
 /// Table II: half-lives and the Dutch-roll frequency, in airseconds and
@@ -285,21 +389,7 @@ fn mode_table(
         table_2(aircraft[0], variants).map_err(|e| e.to_string())?,
         table_2(aircraft[1], variants).map_err(|e| e.to_string())?,
     ];
-    let mut t = Table::new(
-        "Case (1967) Table II from the model: characteristics of the lateral modes (control fixed, C_lφ = 0); seconds = airseconds × t*",
-        &[
-            "mode",
-            "quantity",
-            "aircraft_1_asec",
-            "aircraft_1_s",
-            "aircraft_2_asec",
-            "aircraft_2_s",
-        ],
-    )
-    .with_all_precision(Precision::Significant(4))
-    .note(note)
-    .note("k1_DR rows: rad/asec and rad/s. t_half = ln 2/|Re λ|.");
-    type Get = fn(&mavpc_case1967::modes::ModeCharacteristics) -> (f64, f64);
+    type Get = fn(&ModeCharacteristics) -> (f64, f64);
     let rows: [(&str, &str, Get); 4] = [
         ("spiral", "t_half", |c| {
             (c.spiral_half_life_asec, c.spiral_half_life_s)
@@ -317,18 +407,27 @@ fn mode_table(
             (c.dutch_roll_half_life_asec, c.dutch_roll_half_life_s)
         }),
     ];
-    for (mode, quantity, get) in rows {
-        let ((a1, s1), (a2, s2)) = (get(&m[0]), get(&m[1]));
-        t.push(vec![
-            mode.into(),
-            quantity.into(),
-            a1.into(),
-            s1.into(),
-            a2.into(),
-            s2.into(),
-        ]);
-    }
-    Ok(t)
+    let rows: Vec<ModeRow> = rows
+        .iter()
+        .map(|(mode, quantity, get)| {
+            let ((a1, s1), (a2, s2)) = (get(&m[0]), get(&m[1]));
+            ModeRow {
+                mode: (*mode).into(),
+                quantity: (*quantity).into(),
+                aircraft_1_asec: a1,
+                aircraft_1_s: s1,
+                aircraft_2_asec: a2,
+                aircraft_2_s: s2,
+            }
+        })
+        .collect();
+    Ok(TABLE_2.table(
+        "Case (1967) Table II from the model: characteristics of the lateral modes (control fixed, C_lφ = 0); seconds = airseconds × t*",
+        &rows,
+    )
+    .with_all_precision(Precision::Significant(4))
+    .note(note)
+    .note("k1_DR rows: rad/asec and rad/s. t_half = ln 2/|Re λ|."))
 }
 
 /// The roll stiffnesses of the program (C_lφ = 0 always included), in order.
@@ -384,23 +483,41 @@ fn root_tables(
     variants: &VariantSet,
     note: &str,
 ) -> Result<(Table, Table), String> {
-    let mut roots = Table::new(
+    let (mut roots, mut quartics) = (Vec::new(), Vec::new());
+    for a in aircraft {
+        for clphi in roll_stiffnesses(data) {
+            let modes = lateral_modes(a, clphi, variants).map_err(|e| e.to_string())?;
+            roots.extend(named_modes(&modes.roots).into_iter().map(|(name, re, im)| {
+                LateralRootRow {
+                    aircraft: a.id.into(),
+                    roll_stiffness_clphi: clphi,
+                    mode: name.into(),
+                    real_rad_per_asec: re,
+                    imag_rad_per_asec: im,
+                }
+            }));
+            let q = modes.quartic_in_10k1;
+            quartics.push(QuarticRow {
+                aircraft: a.id.into(),
+                roll_stiffness_clphi: clphi,
+                c1: q[1],
+                c2: q[2],
+                c3: q[3],
+                c4: q[4],
+            });
+        }
+    }
+    let roots = LATERAL_ROOTS.table(
         "Case (1967) lateral roots k1 (rad/asec) of the model, control fixed; complex pairs as Re ± i·Im",
-        &[
-            "aircraft",
-            "roll_stiffness_clphi",
-            "mode",
-            "real_rad_per_asec",
-            "imag_rad_per_asec",
-        ],
+        &roots,
     )
     .with_precision("real_rad_per_asec", Precision::Significant(4))
     .with_precision("imag_rad_per_asec", Precision::Significant(4))
     .note(note)
     .note("Case's printed Aircraft 1 Dutch-roll damping does not follow from his own printed quartic; the report compares.");
-    let mut quartic = Table::new(
+    let quartic = LATERAL_QUARTIC.table(
         "Case (1967) lateral characteristic quartic of the model: (10k1)⁴ + c1(10k1)³ + c2(10k1)² + c3(10k1) + c4 = 0",
-        &["aircraft", "roll_stiffness_clphi", "c1", "c2", "c3", "c4"],
+        &quartics,
     )
     .with_precision("c1", Precision::Significant(4))
     .with_precision("c2", Precision::Significant(4))
@@ -408,29 +525,6 @@ fn root_tables(
     .with_precision("c4", Precision::Significant(4))
     .note(note)
     .note("Case prints the Aircraft 1 quartic only (C_lφ = 0); the Aircraft 2 quartic is lost.");
-    for a in aircraft {
-        for clphi in roll_stiffnesses(data) {
-            let modes = lateral_modes(a, clphi, variants).map_err(|e| e.to_string())?;
-            for (name, re, im) in named_modes(&modes.roots) {
-                roots.push(vec![
-                    f64::from(a.id).into(),
-                    clphi.into(),
-                    name.into(),
-                    re.into(),
-                    im.into(),
-                ]);
-            }
-            let q = modes.quartic_in_10k1;
-            quartic.push(vec![
-                f64::from(a.id).into(),
-                clphi.into(),
-                q[1].into(),
-                q[2].into(),
-                q[3].into(),
-                q[4].into(),
-            ]);
-        }
-    }
     Ok((roots, quartic))
 }
 
@@ -440,37 +534,29 @@ fn pitch_stiffness_table(
     variants: &VariantSet,
     note: &str,
 ) -> Result<Table, String> {
-    let mut t = Table::new(
+    let mut rows = Vec::new();
+    for a in aircraft {
+        for row in table_3(a, variants).map_err(|e| e.to_string())? {
+            rows.push(Table3Row {
+                aircraft: a.id.into(),
+                nu: row.nu,
+                c_m_alpha: row.c_m_alpha,
+                static_margin_pct_chord: row.static_margin_pct_chord,
+                short_period_frequency_rad_per_asec: row.short_period_frequency_rad_per_asec,
+                short_period_damping_ratio: row.short_period_damping_ratio,
+                nu_with_model_dutch_roll: row.nu_with_model_dutch_roll,
+            });
+        }
+    }
+    Ok(TABLE_3.table(
         "Case (1967) Table III from the model: C_mα giving (k1)_SP = ν·(k1)_DR, from (k1)_SP² = (C_mq C_zα/(2μ) − C_mα)/i_B",
-        &[
-            "aircraft",
-            "nu",
-            "c_m_alpha",
-            "static_margin_pct_chord",
-            "short_period_frequency_rad_per_asec",
-            "short_period_damping_ratio",
-            "nu_with_model_dutch_roll",
-        ],
+        &rows,
     )
     .with_all_precision(Precision::Significant(4))
     .with_precision("aircraft", Precision::Plain)
     .with_precision("nu", Precision::Plain)
     .note(note)
-    .note("(k1)_DR is the value Case used (0.148, 0.163 rad/asec); the last column recomputes ν with the model's own Dutch-roll frequency. Static margin −C_mα(b/2)/(C_Lα c̄)·100 (Case's %c column uses b/2 as moment reference length). Damping ratio > 1: over-damped (two real roots).");
-    for a in aircraft {
-        for row in table_3(a, variants).map_err(|e| e.to_string())? {
-            t.push(vec![
-                f64::from(a.id).into(),
-                row.nu.into(),
-                row.c_m_alpha.into(),
-                row.static_margin_pct_chord.into(),
-                row.short_period_frequency_rad_per_asec.into(),
-                row.short_period_damping_ratio.into(),
-                row.nu_with_model_dutch_roll.into(),
-            ]);
-        }
-    }
-    Ok(t)
+    .note("(k1)_DR is the value Case used (0.148, 0.163 rad/asec); the last column recomputes ν with the model's own Dutch-roll frequency. Static margin −C_mα(b/2)/(C_Lα c̄)·100 (Case's %c column uses b/2 as moment reference length). Damping ratio > 1: over-damped (two real roots)."))
 }
 
 /// Table IV at the reference scale, with both p̂_g levels.
@@ -480,18 +566,7 @@ fn gust_table(aircraft: &[&AircraftData; 2], data: &CaseData, note: &str) -> Res
         table_4(aircraft[0], &data.program, scale).map_err(|e| e.to_string())?,
         table_4(aircraft[1], &data.program, scale).map_err(|e| e.to_string())?,
     ];
-    let mut t = Table::new(
-        format!(
-            "Case (1967) Table IV from the filters: RMS values of the gust inputs (σ = {} fps, L = {scale} ft, u0 = {} fps)",
-            data.program.gust_intensity_fps.value, aircraft[0].airspeed_fps.value
-        ),
-        &["quantity", "aircraft_1", "aircraft_2"],
-    )
-    .with_precision("aircraft_1", Precision::Significant(4))
-    .with_precision("aircraft_2", Precision::Significant(4))
-    .note(note)
-    .note("Two p̂_g levels: `spectral` is the level of the printed filter F_y; `table_iv` the level Case's Table IV implies, the filter level times 1/√k0 (the report's own inconsistency). Both are simulated.");
-    type Get = fn(&mavpc_case1967::reference::GustInputRms) -> f64;
+    type Get = fn(&GustInputRms) -> f64;
     let rows: [(&str, Get); 11] = [
         ("b/2 ft", |r| r.semi_span_ft),
         ("k0m", |r| r.k0),
@@ -509,10 +584,25 @@ fn gust_table(aircraft: &[&AircraftData; 2], data: &CaseData, note: &str) -> Res
             r.volts_p_g_table_iv
         }),
     ];
-    for (label, get) in rows {
-        t.push(vec![label.into(), get(&g[0]).into(), get(&g[1]).into()]);
-    }
-    Ok(t)
+    let rows: Vec<GustInputRow> = rows
+        .iter()
+        .map(|(label, get)| GustInputRow {
+            quantity: (*label).into(),
+            aircraft_1: get(&g[0]),
+            aircraft_2: get(&g[1]),
+        })
+        .collect();
+    Ok(TABLE_4.table(
+        format!(
+            "Case (1967) Table IV from the filters: RMS values of the gust inputs (σ = {} fps, L = {scale} ft, u0 = {} fps)",
+            data.program.gust_intensity_fps.value, aircraft[0].airspeed_fps.value
+        ),
+        &rows,
+    )
+    .with_precision("aircraft_1", Precision::Significant(4))
+    .with_precision("aircraft_2", Precision::Significant(4))
+    .note(note)
+    .note("Two p̂_g levels: `spectral` is the level of the printed filter F_y; `table_iv` the level Case's Table IV implies, the filter level times 1/√k0 (the report's own inconsistency). Both are simulated."))
 }
 
 /// The filters' calibration figures (Appendix C) against the exact spectra
@@ -537,117 +627,82 @@ fn filter_table(data: &CaseData, note: &str) -> anyhow::Result<Table> {
     )?
     .sqrt();
     let low_frequency = 0.1 * k0;
-    let mut t = Table::new(
+    let row = |quantity: &str, filter: f64, exact: Option<f64>| FilterRow {
+        quantity: quantity.into(),
+        filter,
+        exact,
+    };
+    let rows = [
+        row(
+            "alpha_g_variance_ratio",
+            gust.alpha_g_variance_ratio,
+            Some(exact_variance),
+        ),
+        row(
+            "alpha_g_dot_rms_per_k0_sigma",
+            gust.alpha_g_rate_rms_per_k0_sigma,
+            None,
+        ),
+        row(
+            "phi_y_at_zero_per_k0_sigma2",
+            bank.roll.output_spectrum(0, low_frequency)?,
+            Some(spectrum.spanwise_gradient_spectrum_1d(0.0, cutoff)?),
+        ),
+        row(
+            "p_g_rms_per_k0_sigma",
+            gust.p_g_rms_per_k0_sigma,
+            Some(exact_p_g),
+        ),
+    ];
+    Ok(FILTER_RMS.table(
         "Case (1967) gust filters against the exact spectra (k2′ = 50 k0), in units of σ̂ and k0",
-        &["quantity", "filter", "exact"],
+        &rows,
     )
     .with_precision("filter", Precision::Significant(4))
     .with_precision("exact", Precision::Significant(4))
     .note(note)
-    .note("Exact: Eq 3.19 and Eq 3.21 by adaptive quadrature, integrated over all k1. RMS(α̇_g) has no exact counterpart: k1²Φ̂ decays as 1/k1 and its integral diverges without a k1 cut-off. The filter's Φ_y is read at k1 = 0.1 k0, above the 10⁻³ k0 tape-drift high-pass; the exact one at k1 = 0.");
-    t.push(vec![
-        "alpha_g_variance_ratio".into(),
-        gust.alpha_g_variance_ratio.into(),
-        exact_variance.into(),
-    ]);
-    t.push(vec![
-        "alpha_g_dot_rms_per_k0_sigma".into(),
-        gust.alpha_g_rate_rms_per_k0_sigma.into(),
-        Cell::Missing,
-    ]);
-    t.push(vec![
-        "phi_y_at_zero_per_k0_sigma2".into(),
-        bank.roll.output_spectrum(0, low_frequency)?.into(),
-        spectrum.spanwise_gradient_spectrum_1d(0.0, cutoff)?.into(),
-    ]);
-    t.push(vec![
-        "p_g_rms_per_k0_sigma".into(),
-        gust.p_g_rms_per_k0_sigma.into(),
-        exact_p_g.into(),
-    ]);
-    Ok(t)
+    .note("Exact: Eq 3.19 and Eq 3.21 by adaptive quadrature, integrated over all k1. RMS(α̇_g) has no exact counterpart: k1²Φ̂ decays as 1/k1 and its integral diverges without a k1 cut-off. The filter's Φ_y is read at k1 = 0.1 k0, above the 10⁻³ k0 tape-drift high-pass; the exact one at k1 = 0."))
 }
 
-/// Physical unit of a recorded variable and the factor from model units
-/// (rad, or rate × t*) to it.
-pub(crate) fn physical(v: Variable, t_star_s: f64) -> (&'static str, f64) {
-    match v {
-        Variable::YawRate | Variable::RollRate => ("deg/s", 1f64.to_degrees() / t_star_s),
-        Variable::Alpha | Variable::Beta | Variable::Phi => ("deg", 1f64.to_degrees()),
-    }
+/// The exact (Lyapunov) RMS of aircraft `a` at one scale, ν and roll
+/// stiffness, without gust correlation.
+fn exact_rms(
+    a: &AircraftData,
+    data: &CaseData,
+    (scale_ft, nu, clphi): (f64, f64, f64),
+    variants: &VariantSet,
+) -> Result<UncoupledRms, String> {
+    uncoupled_rms(
+        a,
+        &data.program,
+        &ReferenceCase {
+            scale_ft,
+            condition: FlightCondition {
+                frequency_ratio_nu: nu,
+                roll_stiffness_clphi: clphi,
+                equilibrium_sideslip_rad: 0.0,
+            },
+            correlation_rho: 0.0,
+        },
+        variants,
+    )
+    .map_err(|e| e.to_string())
 }
 
-/// The exact uncoupled lateral RMS (both p̂_g levels, every scale and roll
-/// stiffness of the program) and the exact short-period σ_α (every ν and
-/// scale), from the Lyapunov covariance.
-fn reference_tables(
+/// The exact uncoupled lateral RMS, both p̂_g levels, every scale and roll
+/// stiffness of the program, from the Lyapunov covariance.
+fn uncoupled_rms_table(
     data: &CaseData,
     variants: &VariantSet,
     note: &str,
-) -> Result<(Table, Table), String> {
-    let mut lateral = Table::new(
-        "Case (1967) exact RMS of the uncoupled lateral response (Lyapunov): stationary and about Case's running mean",
-        &[
-            "aircraft",
-            "scale_ft",
-            "roll_stiffness_clphi",
-            "pg_level",
-            "variable",
-            "stationary_model_units",
-            "about_running_mean_model_units",
-            "stationary_physical",
-            "about_running_mean_physical",
-            "physical_unit",
-        ],
-    )
-    .with_precision("stationary_model_units", Precision::Significant(4))
-    .with_precision("about_running_mean_model_units", Precision::Significant(4))
-    .with_precision("stationary_physical", Precision::Significant(3))
-    .with_precision("about_running_mean_physical", Precision::Significant(3))
-    .note(note)
-    .note(format!(
-        "Model units: angles in rad, rates non-dimensional (p̂ = p t*, r̂ = r t*). About the running mean: the variance after the high-pass Ts/(1 + Ts) with T = {} s, what Case's Appendix D circuit measures in a long run.",
-        data.program.averaging_time_s.value
-    ));
-    let mut alpha = Table::new(
-        "Case (1967) exact short-period RMS α (Lyapunov), stationary and about the running mean",
-        &[
-            "aircraft",
-            "scale_ft",
-            "nu",
-            "sigma_alpha_rad",
-            "sigma_alpha_about_running_mean_rad",
-        ],
-    )
-    .with_precision("sigma_alpha_rad", Precision::Significant(4))
-    .with_precision(
-        "sigma_alpha_about_running_mean_rad",
-        Precision::Significant(4),
-    )
-    .note(note);
-    let rms = |a: &AircraftData, scale_ft: f64, nu: f64, clphi: f64, v: &VariantSet| {
-        uncoupled_rms(
-            a,
-            &data.program,
-            &ReferenceCase {
-                scale_ft,
-                condition: mavpc_case1967::model::FlightCondition {
-                    frequency_ratio_nu: nu,
-                    roll_stiffness_clphi: clphi,
-                    equilibrium_sideslip_rad: 0.0,
-                },
-                correlation_rho: 0.0,
-            },
-            v,
-        )
-        .map_err(|e| e.to_string())
-    };
+) -> Result<Table, String> {
     let lateral_variables = [
         Variable::Beta,
         Variable::Phi,
         Variable::YawRate,
         Variable::RollRate,
     ];
+    let mut rows = Vec::new();
     for a in &data.aircraft {
         let t_star = variants.time_unit_s(a);
         // The uncoupled lateral response does not depend on ν (no α in it).
@@ -659,49 +714,84 @@ fn reference_tables(
             };
             for scale in scales(data) {
                 for clphi in roll_stiffnesses(data) {
-                    let r: UncoupledRms = rms(a, scale, nu, clphi, &v)?;
+                    let r = exact_rms(a, data, (scale, nu, clphi), &v)?;
                     for var in lateral_variables {
                         let (unit, factor) = physical(var, t_star);
                         let (s, m) = (*r.stationary.get(var), *r.about_running_mean.get(var));
-                        lateral.push(vec![
-                            f64::from(a.id).into(),
-                            scale.into(),
-                            clphi.into(),
-                            serde_label(&pg_level).into(),
-                            var.name().into(),
-                            s.into(),
-                            m.into(),
-                            (s * factor).into(),
-                            (m * factor).into(),
-                            unit.into(),
-                        ]);
+                        rows.push(UncoupledRmsRow {
+                            aircraft: a.id.into(),
+                            scale_ft: scale,
+                            roll_stiffness_clphi: clphi,
+                            pg_level,
+                            variable: var.name().into(),
+                            stationary_model_units: s,
+                            about_running_mean_model_units: m,
+                            stationary_physical: s * factor,
+                            about_running_mean_physical: m * factor,
+                            physical_unit: unit.into(),
+                        });
                     }
                 }
             }
         }
+    }
+    Ok(UNCOUPLED_RMS.table(
+        "Case (1967) exact RMS of the uncoupled lateral response (Lyapunov): stationary and about Case's running mean",
+        &rows,
+    )
+    .with_precision("stationary_model_units", Precision::Significant(4))
+    .with_precision("about_running_mean_model_units", Precision::Significant(4))
+    .with_precision("stationary_physical", Precision::Significant(3))
+    .with_precision("about_running_mean_physical", Precision::Significant(3))
+    .note(note)
+    .note(format!(
+        "Model units: angles in rad, rates non-dimensional (p̂ = p t*, r̂ = r t*). About the running mean: the variance after the high-pass Ts/(1 + Ts) with T = {} s, what Case's Appendix D circuit measures in a long run.",
+        data.program.averaging_time_s.value
+    )))
+}
+
+/// The exact short-period σ_α, every ν and scale, from the Lyapunov covariance.
+fn sigma_alpha_table(data: &CaseData, variants: &VariantSet, note: &str) -> Result<Table, String> {
+    let mut rows = Vec::new();
+    for a in &data.aircraft {
         for scale in scales(data) {
             for &nu in &a.frequency_ratios_nu {
-                let r = rms(a, scale, nu, 0.0, variants)?;
-                alpha.push(vec![
-                    f64::from(a.id).into(),
-                    scale.into(),
-                    nu.into(),
-                    r.stationary.alpha.into(),
-                    r.about_running_mean.alpha.into(),
-                ]);
+                let r = exact_rms(a, data, (scale, nu, 0.0), variants)?;
+                rows.push(SigmaAlphaRow {
+                    aircraft: a.id.into(),
+                    scale_ft: scale,
+                    nu,
+                    sigma_alpha_rad: r.stationary.alpha,
+                    sigma_alpha_about_running_mean_rad: r.about_running_mean.alpha,
+                });
             }
         }
     }
-    Ok((lateral, alpha))
+    Ok(SIGMA_ALPHA.table(
+        "Case (1967) exact short-period RMS α (Lyapunov), stationary and about the running mean",
+        &rows,
+    )
+    .with_precision("sigma_alpha_rad", Precision::Significant(4))
+    .with_precision(
+        "sigma_alpha_about_running_mean_rad",
+        Precision::Significant(4),
+    )
+    .note(note))
 }
 
-/// The serde name of a unit enum variant (`table_iv`), so tables use the
-/// spelling of the data file and the parameters.
-pub(crate) fn serde_label<T: Serialize>(value: &T) -> String {
-    serde_json::to_value(value)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_owned))
-        .unwrap_or_default()
+/// Figs 1 and 2 over their k1/k0 ranges.
+fn spectrum_figures(out: &mut Outputs, p: &Case1967ModelParams) -> anyhow::Result<()> {
+    let [lo1, hi1] = p.fig_1_range_k0;
+    let [lo2, hi2] = p.fig_2_range_k0;
+    out.figure(
+        FIG_1,
+        figure_1(&spectrum_curves(lo1, hi1, p.spectrum_points)?, [lo1, hi1]),
+    );
+    out.figure(
+        FIG_2,
+        figure_2(&spectrum_curves(lo2, hi2, p.spectrum_points)?, [lo2, hi2]),
+    );
+    Ok(())
 }
 
 /// One curve of a Case spectrum figure: label, the column it draws, colour, dash.

@@ -11,27 +11,30 @@
 //! not sampling noise. The first variant set is the one drawn in the figures;
 //! tables carry every variant set, named by its label.
 
-use super::case1967_model::{physical, serde_label, Case1967ModelArtifact};
+use super::case1967_model::Case1967ModelArtifact;
 use crate::figures::{
-    eta_ratio_versus_correlation, eta_versus_nu, sigma_alpha_versus_nu, EtaPoint, EtaSeries,
+    eta_ratio_versus_correlation, eta_versus_nu, physical, sigma_alpha_versus_nu, EtaPoint,
+    EtaSeries,
 };
-use mavpc_case1967::claims::evaluate_claims;
+use mavpc_case1967::claims::{evaluate_claims, Verdict};
 use mavpc_case1967::data::{
-    CaseData, DerivativeReading, PgLevel, SideForceTrim, TimeUnitReading, VariantSet,
+    serde_name, CaseData, DerivativeReading, PgLevel, SideForceTrim, TimeUnitReading, VariantSet,
 };
 use mavpc_case1967::program::{program_of_runs, Program, RunCase};
 use mavpc_case1967::reference::{uncoupled_rms, ReferenceCase};
 use mavpc_case1967::response::{ResponseSet, Variable};
 use mavpc_case1967::runs::{
-    program_samples, run_extra_length, run_program_with_progress, ExtraLengthResult, ProgramConfig,
-    ProgramResult,
+    program_samples, run_extra_length, run_program_with_progress, CaseResult, ExtraLengthResult,
+    ProgramConfig, ProgramResult,
 };
 use mavpc_case1967::simulate::{
     time_history, ArmOutcome, PairOutcome, Simulation, SimulationConfig, TimeHistory,
 };
 use mavpc_case1967::statistics::{CaseSummary, Measure};
 use mavpc_engine::bench::{BenchCase, Measurement};
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_engine::{
+    FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
+};
 use mavpc_numerics::statistics::MeanInterval;
 use mavpc_render::figures::{Figure, Legend, Marker, Panel, Series, SeriesKind};
 use mavpc_render::tables::{format_significant, Precision, Table};
@@ -130,15 +133,127 @@ pub struct ExtraLengthSummary {
     pub coupled_max_abs_running_mean: ResponseSet<f64>,
 }
 
-/// Figure numbers of the η-against-ν figures: (figure, aircraft, scale).
-const ETA_FIGURES: [(u32, u8, f64); 6] = [
-    (7, 1, 500.0),
-    (8, 1, 1000.0),
-    (9, 1, 2000.0),
-    (10, 2, 500.0),
-    (11, 2, 1000.0),
-    (12, 2, 2000.0),
+/// Every case's statistics per variant set, for the record.
+pub const RUNS_SUMMARY: ValueId<Case1967RunsSummary> = ValueId::new("summary");
+/// η per case, variable, measure and variant set.
+pub const ETA: TableId<EtaRow> = TableId::new("case1967_eta");
+/// The report's claims S1–S9, judged.
+pub const CLAIMS: TableId<ClaimVerdictRow> = TableId::new("case1967_claims");
+/// The uncoupled runs against the exact (Lyapunov) RMS.
+pub const UNCOUPLED_CHECK: TableId<UncoupledCheckRow> = TableId::new("case1967_uncoupled_check");
+/// The extra-length run of the critical case.
+pub const EXTRA_LENGTH: TableId<ExtraLengthRow> = TableId::new("case1967_extra_length");
+/// Fig 4: the time histories of a typical run.
+pub const FIG_4: FigureId = FigureId::new("case1967_fig_4");
+/// Fig 5: coupled against uncoupled roll rate.
+pub const FIG_5: FigureId = FigureId::new("case1967_fig_5");
+/// Fig 6: the running mean and variance of a typical run (Appendix D).
+pub const FIG_6: FigureId = FigureId::new("case1967_fig_6");
+/// Fig 13: RMS α against ν with L as parameter.
+pub const FIG_13: FigureId = FigureId::new("case1967_fig_13");
+/// Fig 14: η(ρ)/η(0) against the gust correlation ρ.
+pub const FIG_14: FigureId = FigureId::new("case1967_fig_14");
+
+/// One of Figs 7–12: η against ν for one aircraft and scale.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EtaFigure {
+    pub figure: FigureId,
+    /// Case's figure number.
+    pub number: u32,
+    pub aircraft: u8,
+    pub scale_ft: f64,
+}
+
+/// Figs 7–12.
+pub const ETA_FIGURES: [EtaFigure; 6] = [
+    eta_figure("case1967_fig_7", 7, 1, 500.0),
+    eta_figure("case1967_fig_8", 8, 1, 1000.0),
+    eta_figure("case1967_fig_9", 9, 1, 2000.0),
+    eta_figure("case1967_fig_10", 10, 2, 500.0),
+    eta_figure("case1967_fig_11", 11, 2, 1000.0),
+    eta_figure("case1967_fig_12", 12, 2, 2000.0),
 ];
+
+const fn eta_figure(id: &'static str, number: u32, aircraft: u8, scale_ft: f64) -> EtaFigure {
+    EtaFigure {
+        figure: FigureId::new(id),
+        number,
+        aircraft,
+        scale_ft,
+    }
+}
+
+/// One case, variable, measure and variant set of the η table.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EtaRow {
+    /// The variant set's label.
+    pub variants: String,
+    pub case_id: String,
+    pub aircraft: u64,
+    pub scale_ft: f64,
+    pub nu: f64,
+    pub rho: f64,
+    pub roll_stiffness_clphi: f64,
+    pub equilibrium_sideslip_rad: f64,
+    /// `yes` where ν is the report text's reading rather than the table's.
+    pub nu_from_text_reading: String,
+    pub variable: String,
+    pub measure: Measure,
+    pub pairs: usize,
+    pub diverged_coupled: usize,
+    /// Mean over pairs of η, with its 95 % t-interval.
+    pub eta_mean: f64,
+    pub eta_ci95_low: f64,
+    pub eta_ci95_high: f64,
+    /// √(Σσ_c²/Σσ_u²) over the pairs.
+    pub eta_pooled: f64,
+    pub eta_single_pair_sd: f64,
+    pub eta_max: f64,
+    /// Mean over pairs of the coupled over the uncoupled peak |deviation|.
+    pub peak_ratio_mean: f64,
+}
+
+/// One claim S1–S9 judged for one variant set and measure.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ClaimVerdictRow {
+    pub variants: String,
+    pub measure: Measure,
+    pub id: String,
+    pub claim: String,
+    pub measured: String,
+    pub verdict: Verdict,
+}
+
+/// One case and variable of the uncoupled check (model units).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UncoupledCheckRow {
+    pub variants: String,
+    pub case_id: String,
+    pub variable: String,
+    pub mc_rms_about_equilibrium: f64,
+    pub mc_ci95_low: f64,
+    pub mc_ci95_high: f64,
+    pub exact_stationary_rms: f64,
+    pub mc_circuit_rms: f64,
+    pub exact_circuit_rms: f64,
+}
+
+/// One variable of the extra-length run of one variant set (model units).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExtraLengthRow {
+    pub variants: String,
+    pub case_id: String,
+    pub duration_s: f64,
+    pub batch_length_s: f64,
+    pub batches: usize,
+    /// `yes` or `no`.
+    pub coupled_diverged: String,
+    pub variable: String,
+    pub batch_eta_mean: f64,
+    pub batch_eta_ci95_half_width: f64,
+    pub coupled_peak_deviation: f64,
+    pub coupled_max_abs_running_mean: f64,
+}
 
 /// Fig 4 (and Fig 6): "a typical run", whose caption fragment reads
 /// "= 1.0, COUPLED" — Aircraft 2 is the only one run at ν = 1.0; L = 500 ft.
@@ -163,69 +278,34 @@ impl Step for Case1967Runs {
 
     fn outputs(_: &Case1967RunsParams) -> Vec<OutputSpec> {
         let mut out = vec![
-            OutputSpec::internal(
-                "summary",
-                "η, RMS and peak statistics of every case per variant set",
-            ),
-            OutputSpec::table(
-                "case1967_eta",
+            RUNS_SUMMARY.output("η, RMS and peak statistics of every case per variant set"),
+            ETA.output(
                 "η per case, variable, measure and variant set: mean, 95 % interval, pooled, single-pair sd, maximum",
             ),
-            OutputSpec::table(
-                "case1967_claims",
+            CLAIMS.output(
                 "the report's claims S1–S9: claim, measured value, verdict, per variant set and measure",
             ),
-            OutputSpec::table(
-                "case1967_uncoupled_check",
-                "uncoupled Monte Carlo RMS against the exact (Lyapunov) values",
-            ),
-            OutputSpec::table(
-                "case1967_extra_length",
-                "the extra-length run: divergence, batch-means η, peaks",
-            ),
-            OutputSpec::figure(
-                "case1967_fig_4",
-                "time histories of a typical coupled run",
-            ),
-            OutputSpec::figure(
-                "case1967_fig_5",
-                "coupled and uncoupled roll rate, A2, L = 500 ft, ν = 2.0",
-            ),
-            OutputSpec::figure(
-                "case1967_fig_6",
-                "running mean and variance estimates of a typical run",
-            ),
+            UNCOUPLED_CHECK.output("uncoupled Monte Carlo RMS against the exact (Lyapunov) values"),
+            EXTRA_LENGTH.output("the extra-length run: divergence, batch-means η, peaks"),
+            FIG_4.output("time histories of a typical coupled run"),
+            FIG_5.output("coupled and uncoupled roll rate, A2, L = 500 ft, ν = 2.0"),
+            FIG_6.output("running mean and variance estimates of a typical run"),
         ];
-        out.extend(ETA_FIGURES.iter().map(|(n, a, l)| {
-            OutputSpec::figure(
-                &format!("case1967_fig_{n}"),
-                format!("η_β, η_φ, η_r against ν, Aircraft {a}, L = {l} ft"),
-            )
+        out.extend(ETA_FIGURES.iter().map(|f| {
+            f.figure.output(format!(
+                "η_β, η_φ, η_r against ν, Aircraft {}, L = {} ft",
+                f.aircraft, f.scale_ft
+            ))
         }));
-        out.push(OutputSpec::figure(
-            "case1967_fig_13",
-            "RMS α against ν with L as parameter, both aircraft",
-        ));
-        out.push(OutputSpec::figure(
-            "case1967_fig_14",
-            "η(ρ)/η(0) against the gust correlation ρ",
-        ));
+        out.push(FIG_13.output("RMS α against ν with L as parameter, both aircraft"));
+        out.push(FIG_14.output("η(ρ)/η(0) against the gust correlation ρ"));
         out
     }
 
     fn run(p: &Case1967RunsParams, inputs: &Inputs, ctx: &StepContext) -> anyhow::Result<Outputs> {
         let artifact: Case1967ModelArtifact = inputs.value("model")?;
         let data = &artifact.data;
-        anyhow::ensure!(
-            !p.pg_levels.is_empty(),
-            "param `pg_levels`: expected at least one p̂_g level"
-        );
-        anyhow::ensure!(
-            p.replicates >= 2 && p.comparison_replicates >= 2,
-            "params `replicates`, `comparison_replicates`: expected at least 2 pairs per case for an interval, got {} and {}",
-            p.replicates,
-            p.comparison_replicates
-        );
+        check_params(p)?;
         let program = program_of_runs(data);
         let extra_case = program.extra_length.first().ok_or_else(|| {
             anyhow::anyhow!(
@@ -233,39 +313,8 @@ impl Step for Case1967Runs {
                 artifact.source
             )
         })?;
-        let variant_sets: Vec<VariantSet> = p
-            .pg_levels
-            .iter()
-            .map(|&pg_level| variants(p, &data.variants, pg_level))
-            .collect();
-        let configs: Vec<ProgramConfig> = variant_sets
-            .iter()
-            .enumerate()
-            .map(|(i, &variants)| ProgramConfig {
-                replicates: if i == 0 {
-                    p.replicates
-                } else {
-                    p.comparison_replicates
-                },
-                base_seed: p.seed,
-                variants,
-                simulation: SimulationConfig::default(),
-            })
-            .collect();
-
-        ctx.set_work(
-            configs
-                .iter()
-                .map(|c| program_samples(&program.cases, c.replicates))
-                .sum(),
-            "gust samples",
-        );
-        let results = configs
-            .iter()
-            .map(|config| {
-                run_program_with_progress(data, &program.cases, config, &|| ctx.advance(1))
-            })
-            .collect::<Result<Vec<_>, _>>()
+        let configs = program_configs(p, &data.variants);
+        let results = run_programs(data, &program, &configs, ctx)
             .map_err(|e| anyhow::anyhow!("{}: program of runs: {e}", artifact.source))?;
         let extra = configs
             .par_iter()
@@ -275,46 +324,106 @@ impl Step for Case1967Runs {
 
         let note = provenance(&artifact, p);
         let mut out = Outputs::new();
-        out.table("case1967_eta", eta_table(&results, &note));
-        out.table("case1967_claims", claims_table(&results, &extra, &note));
+        out.table(ETA, eta_table(&results, &note));
+        out.table(CLAIMS, claims_table(&results, &extra, &note));
         out.table(
-            "case1967_uncoupled_check",
+            UNCOUPLED_CHECK,
             uncoupled_check_table(data, &results, &note)?,
         );
-        out.table(
-            "case1967_extra_length",
-            extra_length_table(&results, &extra, &note),
-        );
-        let primary = &results[0];
-        figures(&mut out, data, &program, primary, p)?;
-        out.value(
-            "summary",
-            &Case1967RunsSummary {
-                equation: "Case (1967) Eq 2.7, program of runs (Sec 4.1)".into(),
-                conventions: results
-                    .iter()
-                    .map(|r| {
-                        format!(
-                            "readings {} ({} pairs per case; `mavpc steps case1967_runs` lists the alternatives)",
-                            r.variants_label,
-                            r.replicates
-                        )
-                    })
-                    .chain(std::iter::once(format!(
-                        "figure measure = {} (`measure`; the η table gives both)",
-                        serde_label(&p.measure)
-                    )))
-                    .collect(),
-                seed: p.seed,
-                run_length_s: data.program.run_length_s.value,
-                variant_sets: results
-                    .iter()
-                    .zip(&extra)
-                    .map(|(r, e)| summarise(r, e))
-                    .collect(),
-            },
-        )?;
+        out.table(EXTRA_LENGTH, extra_length_table(&results, &extra, &note));
+        figures(&mut out, data, &program, &results[0], p)?;
+        out.value(RUNS_SUMMARY, &runs_summary(p, data, &results, &extra))?;
         Ok(out)
+    }
+}
+
+/// The parameters the replicated program needs: a p̂_g level and at least
+/// two pairs per case.
+fn check_params(p: &Case1967RunsParams) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        !p.pg_levels.is_empty(),
+        "param `pg_levels`: expected at least one p̂_g level"
+    );
+    anyhow::ensure!(
+        p.replicates >= 2 && p.comparison_replicates >= 2,
+        "params `replicates`, `comparison_replicates`: expected at least 2 pairs per case for an interval, got {} and {}",
+        p.replicates,
+        p.comparison_replicates
+    );
+    Ok(())
+}
+
+/// One program configuration per p̂_g level: the first with `replicates`
+/// pairs per case, the others with `comparison_replicates`.
+fn program_configs(p: &Case1967RunsParams, data: &VariantSet) -> Vec<ProgramConfig> {
+    p.pg_levels
+        .iter()
+        .enumerate()
+        .map(|(i, &pg_level)| ProgramConfig {
+            replicates: if i == 0 {
+                p.replicates
+            } else {
+                p.comparison_replicates
+            },
+            base_seed: p.seed,
+            variants: variants(p, data, pg_level),
+            simulation: SimulationConfig::default(),
+        })
+        .collect()
+}
+
+/// The program of runs under every configuration, counting gust samples as
+/// the step's progress.
+fn run_programs(
+    data: &CaseData,
+    program: &Program,
+    configs: &[ProgramConfig],
+    ctx: &StepContext,
+) -> Result<Vec<ProgramResult>, mavpc_case1967::Case1967Error> {
+    ctx.set_work(
+        configs
+            .iter()
+            .map(|c| program_samples(&program.cases, c.replicates))
+            .sum(),
+        "gust samples",
+    );
+    configs
+        .iter()
+        .map(|config| run_program_with_progress(data, &program.cases, config, &|| ctx.advance(1)))
+        .collect()
+}
+
+/// The `summary` artifact: the readings of every variant set and its cases'
+/// statistics.
+fn runs_summary(
+    p: &Case1967RunsParams,
+    data: &CaseData,
+    results: &[ProgramResult],
+    extra: &[ExtraLengthResult],
+) -> Case1967RunsSummary {
+    Case1967RunsSummary {
+        equation: "Case (1967) Eq 2.7, program of runs (Sec 4.1)".into(),
+        conventions: results
+            .iter()
+            .map(|r| {
+                format!(
+                    "readings {} ({} pairs per case; `mavpc steps case1967_runs` lists the alternatives)",
+                    r.variants_label,
+                    r.replicates
+                )
+            })
+            .chain(std::iter::once(format!(
+                "figure measure = {} (`measure`; the η table gives both)",
+                serde_name(&p.measure)
+            )))
+            .collect(),
+        seed: p.seed,
+        run_length_s: data.program.run_length_s.value,
+        variant_sets: results
+            .iter()
+            .zip(extra)
+            .map(|(r, e)| summarise(r, e))
+            .collect(),
     }
 }
 
@@ -370,32 +479,52 @@ fn summarise(r: &ProgramResult, e: &ExtraLengthResult) -> VariantSetSummary {
 
 const MEASURES: [Measure; 2] = [Measure::Circuit, Measure::Stationary];
 
+/// `yes` or `no`, as the tables print a flag.
+fn yes_no(flag: bool) -> String {
+    (if flag { "yes" } else { "no" }).into()
+}
+
+/// The η row of one case, variable and measure of variant set `r`.
+fn eta_row(r: &ProgramResult, c: &CaseResult, v: Variable, measure: Measure) -> EtaRow {
+    let k = &c.case;
+    let e = c.summary.eta(measure).get(v);
+    EtaRow {
+        variants: r.variants_label.clone(),
+        case_id: k.id.clone(),
+        aircraft: k.aircraft.into(),
+        scale_ft: k.scale_ft,
+        nu: k.condition.frequency_ratio_nu,
+        rho: k.correlation_rho,
+        roll_stiffness_clphi: k.condition.roll_stiffness_clphi,
+        equilibrium_sideslip_rad: k.condition.equilibrium_sideslip_rad,
+        nu_from_text_reading: yes_no(k.from_text_reading),
+        variable: v.name().into(),
+        measure,
+        pairs: c.summary.n_pairs,
+        diverged_coupled: c.summary.n_diverged_coupled,
+        eta_mean: e.per_pair.mean,
+        eta_ci95_low: e.per_pair.lower(),
+        eta_ci95_high: e.per_pair.upper(),
+        eta_pooled: e.pooled,
+        eta_single_pair_sd: e.per_pair.sd,
+        eta_max: e.per_pair.max,
+        peak_ratio_mean: c.summary.peak_ratio.get(v).mean,
+    }
+}
+
 /// Every case's η: one row per variant set, case, variable and measure.
 fn eta_table(results: &[ProgramResult], note: &str) -> Table {
-    let mut t = Table::new(
+    let mut rows = Vec::new();
+    for r in results {
+        for c in &r.cases {
+            for v in Variable::LATERAL_ETA {
+                rows.extend(MEASURES.map(|measure| eta_row(r, c, v, measure)));
+            }
+        }
+    }
+    ETA.table(
         "Case (1967) coupling ratio η = σ_coupled/σ_uncoupled per case: mean over pairs with its 95 % t-interval, pooled √(Σσ_c²/Σσ_u²), single-pair sd and maximum",
-        &[
-            "variants",
-            "case_id",
-            "aircraft",
-            "scale_ft",
-            "nu",
-            "rho",
-            "roll_stiffness_clphi",
-            "equilibrium_sideslip_rad",
-            "nu_from_text_reading",
-            "variable",
-            "measure",
-            "pairs",
-            "diverged_coupled",
-            "eta_mean",
-            "eta_ci95_low",
-            "eta_ci95_high",
-            "eta_pooled",
-            "eta_single_pair_sd",
-            "eta_max",
-            "peak_ratio_mean",
-        ],
+        &rows,
     )
     .with_precision("eta_mean", Precision::Decimals(4))
     .with_precision("eta_ci95_low", Precision::Decimals(4))
@@ -406,64 +535,31 @@ fn eta_table(results: &[ProgramResult], note: &str) -> Table {
     .with_precision("peak_ratio_mean", Precision::Decimals(3))
     .note(note)
     .note("Measures: `circuit` is Case's Appendix D variance about the 100 s running mean read at the end of the run; `stationary` the plain standard deviation after a 100 s burn-in. Pairs with a divergent arm are excluded from η (none diverged unless `diverged_coupled` > 0).")
-    .note("peak_ratio_mean: mean over pairs of the coupled over the uncoupled peak |deviation| after the burn-in (Case discusses peaks besides RMS values).");
-    for r in results {
-        for c in &r.cases {
-            let k = &c.case;
-            for v in Variable::LATERAL_ETA {
-                for measure in MEASURES {
-                    let e = c.summary.eta(measure).get(v);
-                    t.push(vec![
-                        r.variants_label.as_str().into(),
-                        k.id.as_str().into(),
-                        f64::from(k.aircraft).into(),
-                        k.scale_ft.into(),
-                        k.condition.frequency_ratio_nu.into(),
-                        k.correlation_rho.into(),
-                        k.condition.roll_stiffness_clphi.into(),
-                        k.condition.equilibrium_sideslip_rad.into(),
-                        (if k.from_text_reading { "yes" } else { "no" }).into(),
-                        v.name().into(),
-                        serde_label(&measure).into(),
-                        c.summary.n_pairs.into(),
-                        c.summary.n_diverged_coupled.into(),
-                        e.per_pair.mean.into(),
-                        e.per_pair.lower().into(),
-                        e.per_pair.upper().into(),
-                        e.pooled.into(),
-                        e.per_pair.sd.into(),
-                        e.per_pair.max.into(),
-                        c.summary.peak_ratio.get(v).mean.into(),
-                    ]);
-                }
-            }
-        }
-    }
-    t
+    .note("peak_ratio_mean: mean over pairs of the coupled over the uncoupled peak |deviation| after the burn-in (Case discusses peaks besides RMS values).")
 }
 
 fn claims_table(results: &[ProgramResult], extra: &[ExtraLengthResult], note: &str) -> Table {
-    let mut t = Table::new(
-        "Case (1967) claims S1–S9 against the replicated program: the claim, what was measured, and the verdict",
-        &["variants", "measure", "id", "claim", "measured", "verdict"],
-    )
-    .note(note)
-    .note("Judging rules: significant means outside the 95 % interval; differences within one aircraft and scale are paired (same gust samples), others Welch intervals. A trend is supported when the claimed sign is significant in at least half of the comparisons and the opposite sign in none, not supported when the opposite sign is significant more often, inconclusive otherwise. Case ran one pair per case; his single-pair values compare with the single-pair spread (eta_single_pair_sd, eta_max in case1967_eta).");
+    let mut rows = Vec::new();
     for (r, e) in results.iter().zip(extra) {
         for measure in MEASURES {
-            for row in evaluate_claims(r, Some(e), measure) {
-                t.push(vec![
-                    row.variants_label.into(),
-                    serde_label(&measure).into(),
-                    row.id.into(),
-                    row.claim.into(),
-                    row.measured.into(),
-                    serde_label(&row.verdict).into(),
-                ]);
-            }
+            rows.extend(evaluate_claims(r, Some(e), measure).into_iter().map(|row| {
+                ClaimVerdictRow {
+                    variants: row.variants_label,
+                    measure,
+                    id: row.id,
+                    claim: row.claim,
+                    measured: row.measured,
+                    verdict: row.verdict,
+                }
+            }));
         }
     }
-    t
+    CLAIMS.table(
+        "Case (1967) claims S1–S9 against the replicated program: the claim, what was measured, and the verdict",
+        &rows,
+    )
+    .note(note)
+    .note("Judging rules: significant means outside the 95 % interval; differences within one aircraft and scale are paired (same gust samples), others Welch intervals. A trend is supported when the claimed sign is significant in at least half of the comparisons and the opposite sign in none, not supported when the opposite sign is significant more often, inconclusive otherwise. Case ran one pair per case; his single-pair values compare with the single-pair spread (eta_single_pair_sd, eta_max in case1967_eta).")
 }
 
 /// The uncoupled arms against the exact Lyapunov RMS, for every case without
@@ -475,19 +571,17 @@ fn uncoupled_check_table(
 ) -> anyhow::Result<Table> {
     let weight =
         1.0 - (-data.program.run_length_s.value / data.program.averaging_time_s.value).exp();
-    let mut t = Table::new(
+    let mut rows = Vec::new();
+    for r in results {
+        for c in r.cases.iter().filter(|c| {
+            c.case.correlation_rho == 0.0 && c.case.condition.equilibrium_sideslip_rad == 0.0
+        }) {
+            rows.extend(uncoupled_check_rows(data, r, c, weight)?);
+        }
+    }
+    Ok(UNCOUPLED_CHECK.table(
         "Case (1967) uncoupled runs against the exact (Lyapunov) RMS: Monte Carlo mean with its 95 % interval",
-        &[
-            "variants",
-            "case_id",
-            "variable",
-            "mc_rms_about_equilibrium",
-            "mc_ci95_low",
-            "mc_ci95_high",
-            "exact_stationary_rms",
-            "mc_circuit_rms",
-            "exact_circuit_rms",
-        ],
+        &rows,
     )
     .with_all_precision(Precision::Significant(4))
     .with_precision("variants", Precision::Plain)
@@ -496,49 +590,53 @@ fn uncoupled_check_table(
     .note(format!(
         "exact_circuit_rms: the exact RMS about the running mean times √(1 − e^(−t/T)) = {:.4}, because Case's circuit starts from zero; approximate for responses slower than T.",
         weight.sqrt()
-    ));
-    for r in results {
-        for c in r.cases.iter().filter(|c| {
-            c.case.correlation_rho == 0.0 && c.case.condition.equilibrium_sideslip_rad == 0.0
-        }) {
-            let exact = uncoupled_rms(
-                data.aircraft(c.case.aircraft)?,
-                &data.program,
-                &ReferenceCase {
-                    scale_ft: c.case.scale_ft,
-                    condition: c.case.condition,
-                    correlation_rho: 0.0,
-                },
-                &r.variants,
-            )?;
-            for v in Variable::ALL {
-                let square = MeanInterval::of(
-                    &c.pairs
-                        .iter()
-                        .map(|p| arm(p, v).rms_about_equilibrium.get(v).powi(2))
-                        .collect::<Vec<_>>(),
-                );
-                let circuit = MeanInterval::of(
-                    &c.pairs
-                        .iter()
-                        .map(|p| arm(p, v).circuit_rms.get(v).powi(2))
-                        .collect::<Vec<_>>(),
-                );
-                t.push(vec![
-                    r.variants_label.as_str().into(),
-                    c.case.id.as_str().into(),
-                    v.name().into(),
-                    square.mean.sqrt().into(),
-                    square.lower().max(0.0).sqrt().into(),
-                    square.upper().sqrt().into(),
-                    (*exact.stationary.get(v)).into(),
-                    circuit.mean.sqrt().into(),
-                    (exact.about_running_mean.get(v) * weight.sqrt()).into(),
-                ]);
+    )))
+}
+
+/// The uncoupled check of case `c` of variant set `r`, one row per variable;
+/// `weight` is the circuit's start-up factor 1 − e^(−t/T).
+fn uncoupled_check_rows(
+    data: &CaseData,
+    r: &ProgramResult,
+    c: &CaseResult,
+    weight: f64,
+) -> anyhow::Result<Vec<UncoupledCheckRow>> {
+    let exact = uncoupled_rms(
+        data.aircraft(c.case.aircraft)?,
+        &data.program,
+        &ReferenceCase {
+            scale_ft: c.case.scale_ft,
+            condition: c.case.condition,
+            correlation_rho: 0.0,
+        },
+        &r.variants,
+    )?;
+    let mean_square = |v: Variable, rms: fn(&ArmOutcome) -> &ResponseSet<f64>| {
+        MeanInterval::of(
+            &c.pairs
+                .iter()
+                .map(|p| rms(arm(p, v)).get(v).powi(2))
+                .collect::<Vec<_>>(),
+        )
+    };
+    Ok(Variable::ALL
+        .iter()
+        .map(|&v| {
+            let square = mean_square(v, |a| &a.rms_about_equilibrium);
+            let circuit = mean_square(v, |a| &a.circuit_rms);
+            UncoupledCheckRow {
+                variants: r.variants_label.clone(),
+                case_id: c.case.id.clone(),
+                variable: v.name().into(),
+                mc_rms_about_equilibrium: square.mean.sqrt(),
+                mc_ci95_low: square.lower().max(0.0).sqrt(),
+                mc_ci95_high: square.upper().sqrt(),
+                exact_stationary_rms: *exact.stationary.get(v),
+                mc_circuit_rms: circuit.mean.sqrt(),
+                exact_circuit_rms: exact.about_running_mean.get(v) * weight.sqrt(),
             }
-        }
-    }
-    Ok(t)
+        })
+        .collect())
 }
 
 /// The arm that carries variable `v` of a pair: the uncoupled one, except α,
@@ -552,47 +650,35 @@ fn arm(pair: &PairOutcome, v: Variable) -> &ArmOutcome {
 }
 
 fn extra_length_table(results: &[ProgramResult], extra: &[ExtraLengthResult], note: &str) -> Table {
-    let mut t = Table::new(
+    let mut rows = Vec::new();
+    for (r, e) in results.iter().zip(extra) {
+        rows.extend(Variable::LATERAL_ETA.map(|v| {
+            let b = e.batch_eta.get(v);
+            ExtraLengthRow {
+                variants: r.variants_label.clone(),
+                case_id: e.case.id.clone(),
+                duration_s: e.pair.duration_s,
+                batch_length_s: e.batch_length_s,
+                batches: b.n,
+                coupled_diverged: yes_no(e.pair.coupled.divergence.is_some()),
+                variable: v.name().into(),
+                batch_eta_mean: b.mean,
+                batch_eta_ci95_half_width: b.half_width_95,
+                coupled_peak_deviation: *e.pair.coupled.peak_deviation.get(v),
+                coupled_max_abs_running_mean: *e.pair.coupled.max_abs_circuit_mean.get(v),
+            }
+        }));
+    }
+    EXTRA_LENGTH.table(
         "Case (1967) extra-length run (critical case): divergence, η from batch means, coupled peaks",
-        &[
-            "variants",
-            "case_id",
-            "duration_s",
-            "batch_length_s",
-            "batches",
-            "coupled_diverged",
-            "variable",
-            "batch_eta_mean",
-            "batch_eta_ci95_half_width",
-            "coupled_peak_deviation",
-            "coupled_max_abs_running_mean",
-        ],
+        &rows,
     )
     .with_precision("batch_eta_mean", Precision::Decimals(4))
     .with_precision("batch_eta_ci95_half_width", Precision::Decimals(4))
     .with_precision("coupled_peak_deviation", Precision::Significant(3))
     .with_precision("coupled_max_abs_running_mean", Precision::Significant(3))
     .note(note)
-    .note("Model units (rad; r̂ = r t*). Batch means: η per non-overlapping batch after the burn-in, mean and t-interval over batches.");
-    for (r, e) in results.iter().zip(extra) {
-        for v in Variable::LATERAL_ETA {
-            let b = e.batch_eta.get(v);
-            t.push(vec![
-                r.variants_label.as_str().into(),
-                e.case.id.as_str().into(),
-                e.pair.duration_s.into(),
-                e.batch_length_s.into(),
-                b.n.into(),
-                e.pair.coupled.divergence.map_or("no", |_| "yes").into(),
-                v.name().into(),
-                b.mean.into(),
-                b.half_width_95.into(),
-                (*e.pair.coupled.peak_deviation.get(v)).into(),
-                (*e.pair.coupled.max_abs_circuit_mean.get(v)).into(),
-            ]);
-        }
-    }
-    t
+    .note("Model units (rad; r̂ = r t*). Batch means: η per non-overlapping batch after the burn-in, mean and t-interval over batches.")
 }
 
 fn symbol(v: Variable) -> &'static str {
@@ -605,17 +691,22 @@ fn symbol(v: Variable) -> &'static str {
     }
 }
 
-/// Mean ± 95 % error bars of η points.
-fn error_bars(label: &str, points: &[EtaPoint]) -> Series {
+/// Mean ± 95 % error bars at the given abscissae.
+fn interval_bars(label: &str, bars: impl IntoIterator<Item = (f64, MeanInterval)>) -> Series {
     Series::new(
         label,
         SeriesKind::ErrorBars {
-            points: points
-                .iter()
-                .map(|q| [q.nu, q.eta.mean, q.eta.lower(), q.eta.upper()])
+            points: bars
+                .into_iter()
+                .map(|(x, m)| [x, m.mean, m.lower(), m.upper()])
                 .collect(),
         },
     )
+}
+
+/// Mean ± 95 % error bars of η points against ν.
+fn error_bars(label: &str, points: &[EtaPoint]) -> Series {
+    interval_bars(label, points.iter().map(|q| (q.nu, q.eta)))
 }
 
 /// One panel of Figs 7–12: η of one variable against ν.
@@ -728,6 +819,7 @@ fn scaled(values: &[f64], factor: f64) -> Vec<f64> {
     values.iter().map(|x| x * factor).collect()
 }
 
+/// Figs 4–14 of the first variant set.
 fn figures(
     out: &mut Outputs,
     data: &CaseData,
@@ -739,9 +831,35 @@ fn figures(
         "Simulated, rebuilt Case (1967) data: {} pairs × {} s per case, seed {}; {}",
         primary.replicates, data.program.run_length_s.value, p.seed, primary.variants_label
     );
-    let footnote = format!("{base_note}; η: {}.", serde_label(&p.measure));
+    let footnote = format!("{base_note}; η: {}.", serde_name(&p.measure));
+    eta_figures(out, data, primary, p, &footnote)?;
+    out.figure(
+        FIG_13,
+        figure_13(data, primary)?.with_footnote(format!("{base_note}.")),
+    );
+    out.figure(
+        FIG_14,
+        wide(figure_14(primary, p.measure).with_footnote(footnote)),
+    );
+    history_figures(out, data, program, primary, p)
+}
+
+/// Figs 7–12: η_β, η_φ, η_r against ν per aircraft and scale.
+fn eta_figures(
+    out: &mut Outputs,
+    data: &CaseData,
+    primary: &ProgramResult,
+    p: &Case1967RunsParams,
+    footnote: &str,
+) -> anyhow::Result<()> {
     let series = eta_versus_nu(data, primary, p.measure)?;
-    for (n, aircraft, scale) in ETA_FIGURES {
+    for EtaFigure {
+        figure,
+        number: n,
+        aircraft,
+        scale_ft: scale,
+    } in ETA_FIGURES
+    {
         let of: Vec<&EtaSeries> = series
             .iter()
             .filter(|s| s.aircraft == aircraft && s.scale_ft == scale)
@@ -751,7 +869,7 @@ fn figures(
             "Fig {n}: the program of runs has no unstabilised cases of Aircraft {aircraft} at L = {scale} ft"
         );
         out.figure(
-            &format!("case1967_fig_{n}"),
+            figure,
             Figure::grid(
                 format!(
                     "Case (1967) Fig {n}: comparison of coupled and uncoupled response, Aircraft {aircraft}, L = {scale} ft — η = σ_coupled/σ_uncoupled against ν, mean over {} pairs with its 95 % interval and the single-pair spread",
@@ -760,59 +878,43 @@ fn figures(
                 3,
                 of.iter().map(|s| eta_panel(s, p.eta_axis)).collect(),
             )
-            .with_footnote(footnote.clone()),
+            .with_footnote(footnote),
         );
     }
+    Ok(())
+}
 
-    let mut panels = Vec::new();
-    for aircraft in [1u8, 2] {
-        let mut panel = Panel::new(
-            format!("Aircraft {aircraft}"),
-            "ν = (k1)_SP/(k1)_DR",
-            "RMS α (rad)",
-        )
-        .legend(Legend::LowerRight);
-        for (i, s) in sigma_alpha_versus_nu(data, primary)?
-            .iter()
-            .filter(|s| s.aircraft == aircraft)
-            .enumerate()
-        {
-            let nu: Vec<f64> = s.points.iter().map(|q| q.nu).collect();
-            let exact: Vec<f64> = s.points.iter().map(|q| q.exact).collect();
-            panel.push(Series::line(format!("L = {} ft", s.scale_ft), &nu, &exact).color(i));
-            panel.push(
-                Series::new(
-                    "",
-                    SeriesKind::ErrorBars {
-                        points: s
-                            .points
-                            .iter()
-                            .map(|q| {
-                                [
-                                    q.nu,
-                                    q.monte_carlo.mean,
-                                    q.monte_carlo.lower(),
-                                    q.monte_carlo.upper(),
-                                ]
-                            })
-                            .collect(),
-                    },
-                )
-                .color(i),
-            );
-        }
-        panels.push(panel);
-    }
-    out.figure(
-        "case1967_fig_13",
-        Figure::grid(
-            "Case (1967) Fig 13: RMS α against ν with the scale L as parameter (stationary) — lines exact (Lyapunov), bars simulated mean ± 95 %",
-            2,
-            panels,
-        )
-        .with_footnote(format!("{base_note}.")),
-    );
+/// Fig 13: RMS α against ν with L as parameter, exact lines and simulated bars.
+fn figure_13(data: &CaseData, primary: &ProgramResult) -> anyhow::Result<Figure> {
+    let series = sigma_alpha_versus_nu(data, primary)?;
+    let panels = [1u8, 2]
+        .map(|aircraft| {
+            let mut panel = Panel::new(
+                format!("Aircraft {aircraft}"),
+                "ν = (k1)_SP/(k1)_DR",
+                "RMS α (rad)",
+            )
+            .legend(Legend::LowerRight);
+            for (i, s) in series.iter().filter(|s| s.aircraft == aircraft).enumerate() {
+                let nu: Vec<f64> = s.points.iter().map(|q| q.nu).collect();
+                let exact: Vec<f64> = s.points.iter().map(|q| q.exact).collect();
+                panel.push(Series::line(format!("L = {} ft", s.scale_ft), &nu, &exact).color(i));
+                panel.push(
+                    interval_bars("", s.points.iter().map(|q| (q.nu, q.monte_carlo))).color(i),
+                );
+            }
+            panel
+        })
+        .into();
+    Ok(Figure::grid(
+        "Case (1967) Fig 13: RMS α against ν with the scale L as parameter (stationary) — lines exact (Lyapunov), bars simulated mean ± 95 %",
+        2,
+        panels,
+    ))
+}
 
+/// Fig 14: η(ρ)/η(0) against the gust correlation ρ, A2, L = 500 ft, ν = 2.0.
+fn figure_14(primary: &ProgramResult, measure: Measure) -> Figure {
     let mut panel = Panel::new(
         "Aircraft 2, L = 500 ft, ν = 2.0",
         "correlation coefficient ρ",
@@ -824,7 +926,7 @@ fn figures(
             .color(7)
             .dotted(),
     );
-    for (i, s) in eta_ratio_versus_correlation(primary, p.measure)
+    for (i, s) in eta_ratio_versus_correlation(primary, measure)
         .iter()
         .enumerate()
     {
@@ -834,38 +936,23 @@ fn figures(
         let mean: Vec<f64> = s.points.iter().map(|q| q.ratio.mean).collect();
         let v = symbol(s.variable);
         panel.push(Series::line(format!("η_{v}"), &rho, &mean).color(i));
-        panel.push(
-            Series::new(
-                "",
-                SeriesKind::ErrorBars {
-                    points: s
-                        .points
-                        .iter()
-                        .map(|q| {
-                            [
-                                q.rho + offset,
-                                q.ratio.mean,
-                                q.ratio.lower(),
-                                q.ratio.upper(),
-                            ]
-                        })
-                        .collect(),
-                },
-            )
-            .color(i),
-        );
+        panel.push(interval_bars("", s.points.iter().map(|q| (q.rho + offset, q.ratio))).color(i));
     }
-    out.figure(
-        "case1967_fig_14",
-        wide(
-            Figure::single(
-                "Case (1967) Fig 14: effect of α_g/β_g correlation — η(ρ)/η(0) per pair (same gust noise), mean with its 95 % interval (points offset in ρ for legibility)",
-                panel,
-            )
-            .with_footnote(footnote.clone()),
-        ),
-    );
+    Figure::single(
+        "Case (1967) Fig 14: effect of α_g/β_g correlation — η(ρ)/η(0) per pair (same gust noise), mean with its 95 % interval (points offset in ρ for legibility)",
+        panel,
+    )
+}
 
+/// Figs 4–6: time histories of the typical run and the roll-rate run on the
+/// history replicate.
+fn history_figures(
+    out: &mut Outputs,
+    data: &CaseData,
+    program: &Program,
+    primary: &ProgramResult,
+    p: &Case1967RunsParams,
+) -> anyhow::Result<()> {
     let simulation = Simulation {
         data,
         variants: primary.variants,
@@ -877,14 +964,33 @@ fn figures(
     let t_star = primary
         .variants
         .time_unit_s(data.aircraft(typical.aircraft)?);
-    let t = &typical_history.time_s;
     let history_note = format!(
         "Simulated from the rebuilt Case (1967) data: replicate {}, seed {}; {}.",
         p.history_replicate, p.seed, primary.variants_label
     );
+    out.figure(
+        FIG_4,
+        figure_4(typical, &typical_history, t_star).with_footnote(history_note.clone()),
+    );
+    let roll_case = case_at(program, ROLL_RATE_RUN)?;
+    let roll = history(data, &simulation, roll_case, p)?;
+    out.figure(
+        FIG_5,
+        wide(figure_5(roll_case, &roll, t_star).with_footnote(history_note.clone())),
+    );
+    out.figure(
+        FIG_6,
+        figure_6(data, typical, &typical_history, t_star).with_footnote(history_note),
+    );
+    Ok(())
+}
+
+/// Fig 4: α, β, φ and r of the typical coupled run, with the gusts α_g, β_g.
+fn figure_4(typical: &RunCase, history: &TimeHistory, t_star: f64) -> Figure {
+    let t = &history.time_s;
     let gusts = [
-        (Variable::Alpha, Some(("α_g", &typical_history.alpha_g))),
-        (Variable::Beta, Some(("β_g", &typical_history.beta_g))),
+        (Variable::Alpha, Some(("α_g", &history.alpha_g))),
+        (Variable::Beta, Some(("β_g", &history.beta_g))),
         (Variable::Phi, None),
         (Variable::YawRate, None),
     ];
@@ -898,7 +1004,7 @@ fn figures(
                     Series::line(
                         "coupled",
                         t,
-                        &scaled(typical_history.coupled.response.get(*v), factor),
+                        &scaled(history.coupled.response.get(*v), factor),
                     )
                     .color(0),
                 );
@@ -908,63 +1014,59 @@ fn figures(
             panel
         })
         .collect();
-    out.figure(
-        "case1967_fig_4",
-        Figure::grid(
-            format!(
-                "Case (1967) Fig 4: recorded time histories of a typical run ({}, coupled), deviations from equilibrium",
-                typical.id
-            ),
-            2,
-            panels,
-        )
-        .with_footnote(history_note.clone()),
-    );
-
-    let roll_case = case_at(program, ROLL_RATE_RUN)?;
-    let roll = history(data, &simulation, roll_case, p)?;
-    let (unit, factor) = physical(Variable::RollRate, t_star);
-    out.figure(
-        "case1967_fig_5",
-        wide(
-            Figure::single(
-                format!(
-                "Case (1967) Fig 5: comparison of coupled and uncoupled roll-rate response ({})",
-                roll_case.id
-            ),
-                Panel::new(
-                    "Aircraft 2, L = 500 ft, ν = 2.0",
-                    "time (s)",
-                    format!("p ({unit})"),
-                )
-                .with(
-                    Series::line(
-                        "uncoupled",
-                        &roll.time_s,
-                        &scaled(&roll.uncoupled.response.roll_rate_p, factor),
-                    )
-                    .color(7),
-                )
-                .with(
-                    Series::line(
-                        "coupled",
-                        &roll.time_s,
-                        &scaled(&roll.coupled.response.roll_rate_p, factor),
-                    )
-                    .color(0),
-                ),
-            )
-            .with_footnote(history_note.clone()),
+    Figure::grid(
+        format!(
+            "Case (1967) Fig 4: recorded time histories of a typical run ({}, coupled), deviations from equilibrium",
+            typical.id
         ),
-    );
+        2,
+        panels,
+    )
+}
 
+/// Fig 5: coupled against uncoupled roll rate of the roll-rate run.
+fn figure_5(roll_case: &RunCase, roll: &TimeHistory, t_star: f64) -> Figure {
+    let (unit, factor) = physical(Variable::RollRate, t_star);
+    Figure::single(
+        format!(
+            "Case (1967) Fig 5: comparison of coupled and uncoupled roll-rate response ({})",
+            roll_case.id
+        ),
+        Panel::new(
+            "Aircraft 2, L = 500 ft, ν = 2.0",
+            "time (s)",
+            format!("p ({unit})"),
+        )
+        .with(
+            Series::line(
+                "uncoupled",
+                &roll.time_s,
+                &scaled(&roll.uncoupled.response.roll_rate_p, factor),
+            )
+            .color(7),
+        )
+        .with(
+            Series::line(
+                "coupled",
+                &roll.time_s,
+                &scaled(&roll.coupled.response.roll_rate_p, factor),
+            )
+            .color(0),
+        ),
+    )
+}
+
+/// Fig 6: the Appendix D running mean and √variance of β, φ and r of the
+/// typical run, coupled and uncoupled.
+fn figure_6(data: &CaseData, typical: &RunCase, history: &TimeHistory, t_star: f64) -> Figure {
+    let t = &history.time_s;
     let mut panels = Vec::new();
     for v in Variable::LATERAL_ETA {
         let (unit, factor) = physical(v, t_star);
         let s = symbol(v);
         let arms = [
-            ("coupled", &typical_history.coupled, 0),
-            ("uncoupled", &typical_history.uncoupled, 7),
+            ("coupled", &history.coupled, 0),
+            ("uncoupled", &history.uncoupled, 7),
         ];
         let mut mean = Panel::new(
             format!("running mean of {s}"),
@@ -990,19 +1092,14 @@ fn figures(
         panels.push(mean);
         panels.push(rms);
     }
-    out.figure(
-        "case1967_fig_6",
-        Figure::grid(
-            format!(
-                "Case (1967) Fig 6: time histories of the mean and variance estimates (Appendix D circuit, T = {} s), {}",
-                data.program.averaging_time_s.value, typical.id
-            ),
-            2,
-            panels,
-        )
-        .with_footnote(history_note),
-    );
-    Ok(())
+    Figure::grid(
+        format!(
+            "Case (1967) Fig 6: time histories of the mean and variance estimates (Appendix D circuit, T = {} s), {}",
+            data.program.averaging_time_s.value, typical.id
+        ),
+        2,
+        panels,
+    )
 }
 
 /// `mavpc bench`: the whole program of runs (one variant set, the data file's

@@ -86,6 +86,15 @@ pub struct EtaSeries {
     pub uncoupled_rms_unit: String,
 }
 
+/// Physical unit of a recorded variable and the factor from model units
+/// (rad, or rate × t*) to it.
+pub(crate) fn physical(v: Variable, t_star_s: f64) -> (&'static str, f64) {
+    match v {
+        Variable::YawRate | Variable::RollRate => ("deg/s", 1f64.to_degrees() / t_star_s),
+        Variable::Alpha | Variable::Beta | Variable::Phi => ("deg", 1f64.to_degrees()),
+    }
+}
+
 fn point(c: &CaseResult, v: Variable, measure: Measure) -> EtaPoint {
     let e = c.summary.eta(measure).get(v);
     EtaPoint {
@@ -129,12 +138,7 @@ pub fn eta_versus_nu(
                 .total_cmp(&b.case.condition.frequency_ratio_nu)
         });
         for v in Variable::LATERAL_ETA {
-            let (scale, unit) = match v {
-                Variable::YawRate | Variable::RollRate => {
-                    (180.0 / std::f64::consts::PI / t_star, "deg/s")
-                }
-                _ => (180.0 / std::f64::consts::PI, "deg"),
-            };
+            let (unit, scale) = physical(v, t_star);
             let uncoupled = base.first().map_or(f64::NAN, |c| match measure {
                 Measure::Circuit => c.summary.uncoupled_circuit_rms.get(v).mean,
                 Measure::Stationary => c.summary.uncoupled_stationary_rms.get(v).mean,

@@ -4,8 +4,8 @@
 //! their report assessments.
 
 mod assess;
-mod case1967_model;
-mod case1967_runs;
+pub mod case1967_model;
+pub mod case1967_runs;
 mod figures;
 
 pub use assess::assess;
