@@ -9,9 +9,17 @@
 //! about 1 %, so roots and Table II are compared to 1.5 % and the quartic
 //! coefficients (three printed figures) to 0.5 %.
 
+use crate::case1967_model::{
+    FIG_1, FIG_2, FILTER_RMS, LATERAL_QUARTIC, LATERAL_ROOTS, TABLE_1, TABLE_2, TABLE_3, TABLE_4,
+};
+use crate::case1967_runs::{
+    CLAIMS, ETA, ETA_FIGURES, EXTRA_LENGTH, FIG_13, FIG_14, FIG_4, FIG_5, FIG_6,
+};
+use mavpc_case1967::data::serde_name;
+use mavpc_case1967::statistics::Measure;
 use mavpc_published::PublishedEntry;
-use mavpc_render::tables::Cell;
-use mavpc_report::assess::{axis_notes, Assessment};
+use mavpc_render::tables::format_significant;
+use mavpc_report::assess::{printed_cell, Assessment};
 use mavpc_report::comparison::Tolerance;
 use mavpc_report::context::{Comparison, Context};
 
@@ -25,18 +33,18 @@ const FROM_ROUNDED_FILTER_FIGURE: Tolerance = Tolerance::Relative(0.005);
 
 /// The variant set and measure whose claims the report quotes: the first
 /// variant set of `case1967_runs` (the figures' one) and Case's own circuit.
-const CLAIMS_MEASURE: &str = "circuit";
+const CLAIMS_MEASURE: Measure = Measure::Circuit;
 
 /// The assessment of a Case (1967) item, if it has one.
 pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
     let id = entry.id.as_str();
     Some(match id {
-        "case1967_table_1" => table_1(ctx),
-        "case1967_prose_lateral_roots" => lateral_roots(ctx),
-        "case1967_table_2" => Assessment::new(&["case1967_table_2"])
+        _ if TABLE_1.is(id) => table_1(ctx, entry),
+        "case1967_prose_lateral_roots" => lateral_roots(ctx, entry),
+        _ if TABLE_2.is(id) => Assessment::new(&[TABLE_2.id()])
             .with(ctx.compare_table(
                 id,
-                "case1967_table_2",
+                TABLE_2,
                 &[("mode", "mode"), ("quantity", "quantity")],
                 &[
                     ("aircraft_1_asec", "aircraft_1_asec"),
@@ -47,60 +55,53 @@ pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
                 ROOTS,
             ))
             .note("Compared to 1.5 %: Case's entries are his arithmetic from a Table I printed to two or three figures. The Aircraft 1 Dutch-roll half-life follows the printed root −0.00815, which the report's own quartic contradicts (erratum EC.1); seconds are airseconds × t* with Table I's t* (0.262 s, 0.168 s)."),
-        "case1967_table_3" => Assessment::new(&["case1967_table_3"])
+        _ if TABLE_3.is(id) => Assessment::new(&[TABLE_3.id()])
             .with(ctx.compare_table(
                 id,
-                "case1967_table_3",
+                TABLE_3,
                 &[("aircraft", "aircraft"), ("nu", "nu")],
                 &[("c_m_alpha", "c_m_alpha"), ("static_margin_pct_chord", "static_margin_pct_chord")],
                 Tolerance::default(),
             ))
             .note("C_mα is derived from ν with the short-period formula, not copied; the Aircraft 2 C_mα column is illegible in the OCR, so only its static margins are compared.")
             .deviation("C_mα at ν = 2.76 is −0.2307 against the printed −0.230: the formula's term i_B(ν (k1)_DR)² carries the rounding of the printed (k1)_DR = 0.148 (±0.3 %, ±0.7 % squared). The static margins are Case's arithmetic with a moment reference length he does not state: Aircraft 1's 4.7 and 18.3 imply a factor −%c/C_mα near 79 instead of the (b/2)/(C_Lα c̄)·100 = 81.25 that fits A1 at ν = 1.73, and Aircraft 2's follow from his C_mα rounded to two figures (−0.13 → 2.84, −1.35 → 29.5, against our unrounded −0.1309 → 2.86 and −1.351 → 29.52). The static margin does not enter the simulation."),
-        "case1967_table_4" => table_4(ctx),
-        "case1967_prose_filter_rms" => filter_rms(ctx),
-        "case1967_table_program" => Assessment::new(&["case1967_eta", "case1967_extra_length"]).note(
+        _ if TABLE_4.is(id) => table_4(ctx, entry),
+        "case1967_prose_filter_rms" => filter_rms(ctx, entry),
+        "case1967_table_program" => Assessment::new(&[ETA.id(), EXTRA_LENGTH.id()]).note(
             "Every row of the program is a case of case1967_eta (coupled and uncoupled arm on the same gust sample, replicated), and the extra-length row is case1967_extra_length. Aircraft 1's roll-stiffness case is run at both readings: ν = 2.76 (the table) and ν = 2.0 (the text; nu_from_text_reading = yes). β0 = 0.1 is read in rad.",
         ),
         "case1967_prose_findings" => findings(ctx),
-        _ if id.starts_with("case1967_fig_") => figure(ctx, entry),
+        // Case's block and analog-computer diagrams (Figs 3 and 15–20).
+        _ if id.starts_with("case1967_fig_")
+            && matches!(entry.content.as_deref(), Some("diagram" | "photograph")) =>
+        {
+            Assessment::new(&[]).note("A block or analog-computer diagram: it carries no data.")
+        }
+        _ if figure_note(id).is_some() => figure(ctx, entry),
         _ => return None,
     })
 }
 
-/// The printed text of published table `entry` in the row labelled `row`
-/// (first column) and column `column`.
-fn printed_cell<'c>(ctx: &'c Context, entry: &str, row: &str, column: &str) -> Option<&'c str> {
-    let p = ctx.published(entry)?;
-    let j = p.columns.iter().position(|c| c == column)?;
-    let r = p
-        .rows
-        .iter()
-        .find(|r| r.first().and_then(|c| c.as_deref()) == Some(row))?;
-    r.get(j)?.as_deref()
-}
-
-/// Compares published rows (label, our label in `ours`'s `quantity` column)
-/// of the two aircraft columns.
+/// The two aircraft columns of published rows (printed label, our quantity)
+/// against `ours(quantity)`, our [aircraft 1, aircraft 2] values.
 fn compare_aircraft_rows(
     ctx: &Context,
-    entry: &str,
-    ours: &str,
+    entry: &PublishedEntry,
+    ours: impl Fn(&str) -> Option<[f64; 2]>,
     rows: &[(&str, &str)],
     tolerance: Tolerance,
 ) -> Vec<Comparison> {
     let mut out = Vec::new();
     for (printed_row, our_row) in rows {
-        for column in ["aircraft_1", "aircraft_2"] {
-            let Some(text) = printed_cell(ctx, entry, printed_row, column) else {
+        for (i, column) in ["aircraft_1", "aircraft_2"].into_iter().enumerate() {
+            let Some(text) = printed_cell(entry, printed_row, column) else {
                 continue;
             };
-            let value = ctx.cell(ours, "quantity", our_row, column);
             out.extend(ctx.compare(
-                entry,
+                &entry.id,
                 &format!("{printed_row}: {column}"),
                 text,
-                value,
+                ours(our_row).map(|v| v[i]),
                 tolerance,
             ));
         }
@@ -108,8 +109,7 @@ fn compare_aircraft_rows(
     out
 }
 
-fn table_1(ctx: &Context) -> Assessment {
-    let id = "case1967_table_1";
+fn table_1(ctx: &Context, entry: &PublishedEntry) -> Assessment {
     // The primed (whole) derivatives print as C_L polynomials; where one is a
     // bare number it is the constant part of ours.
     let whole = [
@@ -119,10 +119,16 @@ fn table_1(ctx: &Context) -> Assessment {
         ("C_n_p'", "C_n_p' constant"),
         ("C_n_r'", "C_n_r' constant"),
     ];
+    let rows = ctx.rows(&TABLE_1);
+    let ours = |quantity: &str| {
+        rows.iter()
+            .find(|r| r.quantity == quantity)
+            .map(|r| [r.aircraft_1, r.aircraft_2])
+    };
     let plain: Vec<Comparison> = ctx
         .compare_table(
-            id,
-            id,
+            &entry.id,
+            TABLE_1,
             &[("quantity", "quantity")],
             &[("aircraft_1", "aircraft_1"), ("aircraft_2", "aircraft_2")],
             Tolerance::default(),
@@ -130,62 +136,61 @@ fn table_1(ctx: &Context) -> Assessment {
         .into_iter()
         .filter(|c| !c.item.contains("': "))
         .collect();
-    Assessment::new(&[id])
+    Assessment::new(&[TABLE_1.id()])
         .with(plain)
-        .with(compare_aircraft_rows(ctx, id, id, &whole, Tolerance::default()))
+        .with(compare_aircraft_rows(ctx, entry, ours, &whole, Tolerance::default()))
         .note("The C_L-dependent (whole) derivatives are compared as text in case1967_table_1 (constant, C_L and C_L² coefficients); Aircraft 1's C_l_r' intercept is +0.01 in the rebuild (the OCR's −0.01 would give C_l_r = 0.105, not the 0.125 printed in the same table, and a spiral root −0.0017 against the printed −0.00073).")
         .deviation("Aircraft 1's C_l_alpha_r prints as −0.92; the rebuild uses +0.92 = 0.23 × C_Lα, the sign of the positive C_L slope of the printed C_l_r' (Aircraft 2: +0.18 × 2.6 = +0.47), by the rule C_α· = b·C_Lα that every other cross-coupling derivative of Table I obeys. No eigenvalue checks it, so the sign stays a variant switch of case1967_runs (`clar_reading: as_printed`).")
 }
 
-fn lateral_roots(ctx: &Context) -> Assessment {
-    let quartic = |column: &str| {
-        ctx.cell_where(
-            "case1967_lateral_quartic",
-            &[("aircraft", "1"), ("roll_stiffness_clphi", "0")],
-            column,
-        )
+/// Case's quartic and roots of the lateral modes (Appendix A), control fixed,
+/// C_lφ = 0.
+fn lateral_roots(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    let quartics = ctx.rows(&LATERAL_QUARTIC);
+    let quartic = quartics
+        .iter()
+        .find(|q| q.aircraft == 1 && q.roll_stiffness_clphi == 0.0);
+    let roots = ctx.rows(&LATERAL_ROOTS);
+    let root = |aircraft: u64, mode: &str| {
+        roots
+            .iter()
+            .find(|r| r.aircraft == aircraft && r.roll_stiffness_clphi == 0.0 && r.mode == mode)
     };
-    let root = |aircraft: &str, mode: &str, column: &str| {
-        ctx.cell_where(
-            "case1967_lateral_roots",
-            &[
-                ("aircraft", aircraft),
-                ("roll_stiffness_clphi", "0"),
-                ("mode", mode),
-            ],
-            column,
-        )
-    };
-    let id = "case1967_prose_lateral_roots";
-    let mut roots = Vec::new();
-    for (aircraft, prefix) in [("1", "a1"), ("2", "a2")] {
-        for (name, mode, column) in [
-            ("spiral_root", "spiral", "real_rad_per_asec"),
-            ("roll_root", "roll", "real_rad_per_asec"),
-            ("dutch_roll_real", "dutch_roll", "real_rad_per_asec"),
-            ("dutch_roll_imag", "dutch_roll", "imag_rad_per_asec"),
+    let mut named = Vec::new();
+    for (aircraft, prefix) in [(1, "a1"), (2, "a2")] {
+        for (name, mode, imaginary) in [
+            ("spiral_root", "spiral", false),
+            ("roll_root", "roll", false),
+            ("dutch_roll_real", "dutch_roll", false),
+            ("dutch_roll_imag", "dutch_roll", true),
         ] {
-            roots.push((format!("{prefix}_{name}"), root(aircraft, mode, column)));
+            let part = root(aircraft, mode).map(|r| {
+                if imaginary {
+                    r.imag_rad_per_asec
+                } else {
+                    r.real_rad_per_asec
+                }
+            });
+            named.push((format!("{prefix}_{name}"), part));
         }
     }
-    let roots: Vec<(&str, Option<f64>)> = roots.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-    Assessment::new(&["case1967_lateral_roots", "case1967_lateral_quartic"])
+    let named: Vec<(&str, Option<f64>)> = named.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    Assessment::new(&[LATERAL_ROOTS.id(), LATERAL_QUARTIC.id()])
         .with(ctx.compare_values(
-            id,
+            &entry.id,
             &[
-                ("a1_quartic_c3", quartic("c1")),
-                ("a1_quartic_c2", quartic("c2")),
-                ("a1_quartic_c1", quartic("c3")),
-                ("a1_quartic_c0", quartic("c4")),
+                ("a1_quartic_c3", quartic.map(|q| q.c1)),
+                ("a1_quartic_c2", quartic.map(|q| q.c2)),
+                ("a1_quartic_c1", quartic.map(|q| q.c3)),
+                ("a1_quartic_c0", quartic.map(|q| q.c4)),
             ],
             QUARTIC,
         ))
-        .with(ctx.compare_values(id, &roots, ROOTS))
+        .with(ctx.compare_values(&entry.id, &named, ROOTS))
         .note("Case writes the quartic as (10k1)⁴ + 3.35(10k1)³ + 2.84(10k1)² + 7.01(10k1) + 0.0513; his c3 … c0 are our c1 … c4 of case1967_lateral_quartic. Roots at C_lφ = 0, control fixed.")
 }
 
-fn table_4(ctx: &Context) -> Assessment {
-    let id = "case1967_table_4";
+fn table_4(ctx: &Context, entry: &PublishedEntry) -> Assessment {
     let exact = [
         ("b/2 ft", "b/2 ft"),
         ("k0m", "k0m"),
@@ -205,31 +210,35 @@ fn table_4(ctx: &Context) -> Assessment {
             "[100 sigma_alpha_g_dot] volts",
         ),
     ];
-    let table_iv_level = |column: &str| {
-        ctx.cell(id, "quantity", "sigma_p_g (table_iv level)", column)
-            .map_or("–".into(), |v| {
-                mavpc_render::tables::format_significant(v, 3)
-            })
+    let rows = ctx.rows(&TABLE_4);
+    let ours = |quantity: &str| {
+        rows.iter()
+            .find(|r| r.quantity == quantity)
+            .map(|r| [r.aircraft_1, r.aircraft_2])
     };
-    Assessment::new(&[id])
-        .with(compare_aircraft_rows(ctx, id, id, &exact, Tolerance::default()))
-        .with(compare_aircraft_rows(ctx, id, id, &rate, FROM_ROUNDED_FILTER_FIGURE))
+    let table_iv_level = |aircraft: usize| {
+        ours("sigma_p_g (table_iv level)")
+            .map_or("–".into(), |v| format_significant(v[aircraft], 3))
+    };
+    Assessment::new(&[TABLE_4.id()])
+        .with(compare_aircraft_rows(ctx, entry, ours, &exact, Tolerance::default()))
+        .with(compare_aircraft_rows(ctx, entry, ours, &rate, FROM_ROUNDED_FILTER_FIGURE))
         .note("σ_α̇g and σ_pg rows compared to 0.5 %: Case computes them as 12.2·k0·σ̂ and 6.94·k0·σ̂ with his rounded figures; the filters give 12.17 and 6.924.")
         .deviation("Case lists σ_αg = σ/u0 = 0.04 (4.00 V), the nominal intensity; ours is the RMS the filter actually delivers, √0.985·σ̂ = 0.0397, since the filter's variance is 0.985 σ̂² (his own σ_s² = 0.98 σ²).")
         .note(format!(
             "p̂_g is compared at the level of the printed filter F_y (erratum EC.2); the level Table IV prints is our `table_iv` level, {} and {} — both levels are simulated by case1967_runs.",
-            table_iv_level("aircraft_1"),
-            table_iv_level("aircraft_2")
+            table_iv_level(0),
+            table_iv_level(1)
         ))
 }
 
-fn filter_rms(ctx: &Context) -> Assessment {
-    let ours = |q: &str| ctx.cell("case1967_filter_rms", "quantity", q, "filter");
+fn filter_rms(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    let rows = ctx.rows(&FILTER_RMS);
+    let row = |q: &str| rows.iter().find(|r| r.quantity == q);
     let exact = |q: &str| {
-        ctx.cell("case1967_filter_rms", "quantity", q, "exact")
-            .map_or("–".into(), |v| {
-                mavpc_render::tables::format_significant(v, 4)
-            })
+        row(q)
+            .and_then(|r| r.exact)
+            .map_or("–".into(), |v| format_significant(v, 4))
     };
     let names = [
         "alpha_g_variance_ratio",
@@ -237,9 +246,12 @@ fn filter_rms(ctx: &Context) -> Assessment {
         "phi_y_at_zero_per_k0_sigma2",
         "p_g_rms_per_k0_sigma",
     ];
-    let pairs: Vec<(&str, Option<f64>)> = names.iter().map(|n| (*n, ours(n))).collect();
-    Assessment::new(&["case1967_filter_rms", "case1967_table_4"])
-        .with(ctx.compare_values("case1967_prose_filter_rms", &pairs, Tolerance::default()))
+    let pairs: Vec<(&str, Option<f64>)> = names
+        .iter()
+        .map(|n| (*n, row(n).map(|r| r.filter)))
+        .collect();
+    Assessment::new(&[FILTER_RMS.id(), TABLE_4.id()])
+        .with(ctx.compare_values(&entry.id, &pairs, Tolerance::default()))
         .note(format!(
             "Ours are the printed filters' own integrals; the exact spectra with k2′ = 50 k0 give σ_s²/σ̂² = {}, Φ_y(0) = {} and RMS(p̂_g) = {} k0σ̂. The filter gain 1.81, the lag 100 k0, the cut-off 50 k0 and the 10⁻³ k0 high-pass are inputs of the filters (used as printed), not results.",
             exact("alpha_g_variance_ratio"),
@@ -249,64 +261,49 @@ fn filter_rms(ctx: &Context) -> Assessment {
         .deviation("Case evaluated these integrals with tables (his Reference 11, not available) from filter constants printed to two or three figures; our quadrature of the same filters differs by at most 0.5 % (σ_s²/σ̂² 0.985 against his 0.98; RMS(p̂_g) 6.924 against 6.94). The alternatives that would move these figures (lag at 50 k0 or 200 k0: σ_s² = 0.971 or 0.993; a single 40 k0 pole: RMS(p̂_g) = 11.3) are far off, so the filters are confirmed.")
 }
 
-/// The text in our table's cell (row, column name).
-fn text(row: &[Cell], table: &mavpc_render::tables::Table, column: &str) -> String {
-    table
-        .column_index(column)
-        .and_then(|i| row.get(i))
-        .map_or_else(String::new, |c| match c {
-            Cell::Text(s) => s.clone(),
-            Cell::Number(x) => mavpc_render::tables::format_significant(*x, 4),
-            Cell::Missing => String::new(),
-        })
-}
-
 fn findings(ctx: &Context) -> Assessment {
-    let mut a = Assessment::new(&["case1967_claims", "case1967_eta", "case1967_extra_length"]);
-    if let Some(t) = ctx.table("case1967_claims") {
-        let primary = t.rows.first().map(|r| text(r, t, "variants"));
-        for row in t.rows.iter().filter(|r| {
-            Some(text(r, t, "variants")) == primary && text(r, t, "measure") == CLAIMS_MEASURE
-        }) {
-            a = a.note(format!(
-                "{} — {}: **{}**. {}",
-                text(row, t, "id"),
-                text(row, t, "claim"),
-                text(row, t, "verdict").replace('_', " "),
-                text(row, t, "measured")
-            ));
-        }
-        if let Some(p) = primary {
-            a = a.note(format!(
-                "Verdicts above for the variant set {p} and Case's circuit measure; case1967_claims gives every variant set and the stationary measure."
-            ));
-        }
+    let mut a = Assessment::new(&[CLAIMS.id(), ETA.id(), EXTRA_LENGTH.id()]);
+    let rows = ctx.rows(&CLAIMS);
+    let primary = rows.first().map(|r| r.variants.as_str());
+    for row in rows
+        .iter()
+        .filter(|r| Some(r.variants.as_str()) == primary && r.measure == CLAIMS_MEASURE)
+    {
+        a = a.note(format!(
+            "{} — {}: **{}**. {}",
+            row.id,
+            row.claim,
+            serde_name(&row.verdict).replace('_', " "),
+            row.measured
+        ));
+    }
+    if let Some(p) = primary {
+        a = a.note(format!(
+            "Verdicts above for the variant set {p} and Case's circuit measure; case1967_claims gives every variant set and the stationary measure."
+        ));
     }
     a.note("The numbers quoted in the prose (u0 = 250 fps, σ = 10 fps, T = 100 s, runs of about six minutes, C_lφ = −0.05, the one-hour run) are the program's inputs, carried by data/case1967/aircraft.yaml. Case's percentages (\"of the order of 10 percent\", \"as high as 1▯ percent\", peaks up to 50 percent) are single-pair values; they compare with eta_single_pair_sd and eta_max of case1967_eta, not with the replicate means.")
 }
 
-/// Per-figure notes: what our figure shows against Case's lost one.
+/// What our figure shows against Case's lost one, for each of our figures.
+fn figure_note(id: &str) -> Option<&'static str> {
+    Some(match id {
+        _ if FIG_1.is(id) => "Axes as Case's: k1 from k0/10 to 100 k0 (ours k1/k0, log), the spectrum normalised by σ̂²/k0; curves k2′ = 50 k0, k2′ = ∞ and the simulated (filter) spectrum as his legible labels.",
+        _ if FIG_2.is(id) => "Axes as Case's, k1 up to 1000 k0 (ours k1/k0, log); Φ_y normalised by k0σ̂²; exact (k2′ = 50 k0) and simulated spectrum.",
+        _ if FIG_4.is(id) => "Ours: a replicate of Aircraft 2, L = 500 ft, ν = 1.0 coupled (the caption fragment \"= 1.0, COUPLED\"; only Aircraft 2 runs at ν = 1.0), α, β, φ and r in deg and deg/s.",
+        _ if FIG_5.is(id) => "Ours: coupled against uncoupled roll rate, Aircraft 2, L = 500 ft, ν = 2.0, a replicate of the critical case (Case's is a section of the extra-length run). Roll rate as the caption says (the text's \"pitch rate\" is taken as a slip).",
+        _ if FIG_6.is(id) => "Ours: Case's Appendix D running mean and variance (T = 100 s) of the typical run of Fig 4.",
+        _ if ETA_FIGURES.iter().any(|f| f.figure.is(id)) => "Ours: η_β, η_φ, η_r against ν with 95 % intervals over the replicated pairs (Case: one pair per point), the uncoupled RMS in the caption as on his figures; Fig 7 adds the C_lφ = −0.05 points, Fig 10 the C_lφ and β0 points. The η axis reaches below Case's 1.0 where our means do.",
+        _ if FIG_13.is(id) => "Ours: σ_α against ν with L as parameter for both aircraft, Monte Carlo with intervals beside the exact (Lyapunov) values of case1967_sigma_alpha.",
+        _ if FIG_14.is(id) => "Ours: η(ρ)/η(0) against ρ for Aircraft 2, L = 500 ft, ν = 2.0, as Case normalised it.",
+        _ => return None,
+    })
+}
+
+/// One of our figures: what it shows against Case's, and its axis check.
 fn figure(ctx: &Context, entry: &PublishedEntry) -> Assessment {
-    let id = entry.id.as_str();
-    if matches!(entry.content.as_deref(), Some("diagram" | "photograph")) {
-        return Assessment::new(&[])
-            .note("A block or analog-computer diagram: it carries no data.");
-    }
-    let note = match id {
-        "case1967_fig_1" => "Axes as Case's: k1 from k0/10 to 100 k0 (ours k1/k0, log), the spectrum normalised by σ̂²/k0; curves k2′ = 50 k0, k2′ = ∞ and the simulated (filter) spectrum as his legible labels.",
-        "case1967_fig_2" => "Axes as Case's, k1 up to 1000 k0 (ours k1/k0, log); Φ_y normalised by k0σ̂²; exact (k2′ = 50 k0) and simulated spectrum.",
-        "case1967_fig_4" => "Ours: a replicate of Aircraft 2, L = 500 ft, ν = 1.0 coupled (the caption fragment \"= 1.0, COUPLED\"; only Aircraft 2 runs at ν = 1.0), α, β, φ and r in deg and deg/s.",
-        "case1967_fig_5" => "Ours: coupled against uncoupled roll rate, Aircraft 2, L = 500 ft, ν = 2.0, a replicate of the critical case (Case's is a section of the extra-length run). Roll rate as the caption says (the text's \"pitch rate\" is taken as a slip).",
-        "case1967_fig_6" => "Ours: Case's Appendix D running mean and variance (T = 100 s) of the typical run of Fig 4.",
-        "case1967_fig_7" | "case1967_fig_8" | "case1967_fig_9" | "case1967_fig_10" | "case1967_fig_11" | "case1967_fig_12" => "Ours: η_β, η_φ, η_r against ν with 95 % intervals over the replicated pairs (Case: one pair per point), the uncoupled RMS in the caption as on his figures; Fig 7 adds the C_lφ = −0.05 points, Fig 10 the C_lφ and β0 points. The η axis reaches below Case's 1.0 where our means do.",
-        "case1967_fig_13" => "Ours: σ_α against ν with L as parameter for both aircraft, Monte Carlo with intervals beside the exact (Lyapunov) values of case1967_sigma_alpha.",
-        "case1967_fig_14" => "Ours: η(ρ)/η(0) against ρ for Aircraft 2, L = 500 ft, ν = 2.0, as Case normalised it.",
-        _ => "",
-    };
-    let mut a = Assessment::new(&[id]);
-    if !note.is_empty() {
-        a = a.note(note);
-    }
-    a.notes.extend(axis_notes(ctx, entry, id));
+    let mut a = mavpc_report::assess::figure(ctx, entry);
+    a.notes
+        .splice(0..0, figure_note(&entry.id).map(str::to_owned));
     a
 }
