@@ -10,10 +10,17 @@ mod common;
 use common::repo;
 use mavpc_aero::models::ModelArtifact;
 use mavpc_engine::{
-    Engine, InputSpec, Inputs, OutputSpec, Outputs, Pipeline, Registry, RunOptions, RunSummary,
-    SilentReporter, Step, StepContext,
+    ArtifactName, Engine, FigureId, InputSpec, Inputs, OutputSpec, Outputs, Pipeline, Registry,
+    RunOptions, RunSummary, SilentReporter, Step, StepContext,
 };
 use mavpc_numerics::linsys::{Matrix, ParametricStateSpace, Signal};
+use mavpc_steps_case1967::case1967_model::{
+    FIG_1, FIG_2, FILTER_RMS, LATERAL_QUARTIC, LATERAL_ROOTS, SIGMA_ALPHA, TABLE_2, TABLE_3,
+    TABLE_4, UNCOUPLED_RMS,
+};
+use mavpc_steps_case1967::case1967_runs::{
+    CLAIMS, ETA, ETA_FIGURES, EXTRA_LENGTH, FIG_13, FIG_14, FIG_4, FIG_5, FIG_6, UNCOUPLED_CHECK,
+};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -157,7 +164,8 @@ impl Project {
         );
     }
 
-    fn table(&self, id: &str) -> Vec<BTreeMap<String, String>> {
+    fn table(&self, id: impl ArtifactName) -> Vec<BTreeMap<String, String>> {
+        let id = id.artifact_name();
         let text = std::fs::read_to_string(self.0.join("results/tables").join(format!("{id}.csv")))
             .unwrap_or_else(|e| panic!("table {id}: {e}"));
         read_csv(&text)
@@ -200,6 +208,16 @@ fn split_csv(line: &str) -> Vec<String> {
     }
     cells.push(cell);
     cells
+}
+
+/// The published CSV of table `id`, relative to the project.
+fn table_file(id: impl ArtifactName) -> String {
+    format!("results/tables/{}.csv", id.artifact_name())
+}
+
+/// The published figure `id` in format `extension`, relative to the project.
+fn figure_file(id: FigureId, extension: &str) -> String {
+    format!("paper_figures/{}.{extension}", id.id())
 }
 
 fn num(row: &BTreeMap<String, String>, column: &str) -> f64 {
@@ -261,7 +279,7 @@ fn model_tables_carry_the_verified_reference_values() {
     assert!(summary.failed().is_empty());
 
     // Printed A1 quartic (Appendix A): 3.35, 2.84, 7.01, 0.0513, within 0.5 % (note §5.6).
-    let quartic = project.table("case1967_lateral_quartic");
+    let quartic = project.table(LATERAL_QUARTIC);
     let a1 = find(
         &quartic,
         &[("aircraft", "1"), ("roll_stiffness_clphi", "0")],
@@ -271,7 +289,7 @@ fn model_tables_carry_the_verified_reference_values() {
     }
     // Table II within 1.5 % of the printed values, except the A1 Dutch-roll
     // half-life, the report's own inconsistency (model 72.3 asec, note §4.3).
-    let modes = project.table("case1967_table_2");
+    let modes = project.table(TABLE_2);
     let spiral = find(&modes, &[("mode", "spiral")]);
     assert!(rel(num(spiral, "aircraft_1_asec"), 944.0) < 0.015);
     assert!(rel(num(spiral, "aircraft_2_s"), 10.6) < 0.015);
@@ -279,7 +297,7 @@ fn model_tables_carry_the_verified_reference_values() {
     assert!((num(dr, "aircraft_1_asec") - 72.3).abs() < 0.2);
     assert!(rel(num(dr, "aircraft_2_asec"), 60.0) < 0.015);
     // Roll stiffness merges spiral and roll (note §4.3): A2 −0.042 ± 0.038i.
-    let roots = project.table("case1967_lateral_roots");
+    let roots = project.table(LATERAL_ROOTS);
     let merged = find(
         &roots,
         &[
@@ -291,7 +309,7 @@ fn model_tables_carry_the_verified_reference_values() {
     assert!((num(merged, "real_rad_per_asec") + 0.042).abs() < 1e-3);
     assert!((num(merged, "imag_rad_per_asec") - 0.038).abs() < 1e-3);
     // Table III: the seven C_mα from the ν formula (note §4.4).
-    let t3 = project.table("case1967_table_3");
+    let t3 = project.table(TABLE_3);
     for (a, nu, cma) in [
         ("1", "1.73", -0.0118),
         ("1", "2.76", -0.2307),
@@ -302,7 +320,7 @@ fn model_tables_carry_the_verified_reference_values() {
         assert!((num(row, "c_m_alpha") - cma).abs() < 1e-4, "A{a} ν {nu}");
     }
     // Filters (note §3.4–3.5): 0.985 / 12.17 / 1.564 / 6.924; exact 0.981, 1.562, 6.77.
-    let filters = project.table("case1967_filter_rms");
+    let filters = project.table(FILTER_RMS);
     for (q, filter, exact) in [
         ("alpha_g_variance_ratio", 0.985, Some(0.981)),
         ("alpha_g_dot_rms_per_k0_sigma", 12.17, None),
@@ -321,7 +339,7 @@ fn model_tables_carry_the_verified_reference_values() {
         }
     }
     // Table IV: σ_α̇g 0.0634 / 0.0366, the Table IV p̂_g level 0.100 / 0.076.
-    let t4 = project.table("case1967_table_4");
+    let t4 = project.table(TABLE_4);
     let rate = find(&t4, &[("quantity", "sigma_alpha_g_dot")]);
     assert!((num(rate, "aircraft_1") - 0.0634).abs() < 1.5e-4);
     assert!((num(rate, "aircraft_2") - 0.0366).abs() < 1.5e-4);
@@ -330,7 +348,7 @@ fn model_tables_carry_the_verified_reference_values() {
     assert!((num(pg, "aircraft_2") - 0.076).abs() < 5e-4);
     // Exact uncoupled RMS (note §5.7, model units): A1 L = 500, spectral, σ_φ 0.8497 / 0.4353;
     // A2 L = 1000, C_lφ = −0.05, σ_β 0.04146 / 0.04101; A1 L = 1000, Table IV level, σ_φ 2.440 / 1.190.
-    let lyapunov = project.table("case1967_uncoupled_rms");
+    let lyapunov = project.table(UNCOUPLED_RMS);
     for (a, l, clphi, pg, v, stationary, about_mean) in [
         ("1", "500", "0", "spectral", "phi", 0.8497, 0.4353),
         ("2", "1000", "-0.05", "spectral", "beta", 0.04146, 0.04101),
@@ -349,14 +367,14 @@ fn model_tables_carry_the_verified_reference_values() {
         assert!(rel(num(row, "stationary_model_units"), stationary) < 1e-3);
         assert!(rel(num(row, "about_running_mean_model_units"), about_mean) < 1e-3);
     }
-    let alpha = project.table("case1967_sigma_alpha");
+    let alpha = project.table(SIGMA_ALPHA);
     let row = find(
         &alpha,
         &[("aircraft", "2"), ("scale_ft", "500"), ("nu", "2")],
     );
     assert!(rel(num(row, "sigma_alpha_rad"), 0.04599) < 1e-3);
-    for f in ["case1967_fig_1", "case1967_fig_2"] {
-        assert!(project.0.join(format!("paper_figures/{f}.svg")).exists());
+    for f in [FIG_1, FIG_2] {
+        assert!(project.0.join(figure_file(f, "svg")).exists());
     }
 }
 
@@ -368,25 +386,23 @@ fn replicated_program_is_deterministic_and_complete() {
     // The same seed on one thread: byte-identical η, claims and figures.
     let second = Project::new("runs-b", &case_pipeline(replicates, seed));
     second.run_cli(1);
-    for f in [
-        "results/tables/case1967_eta.csv",
-        "results/tables/case1967_claims.csv",
-        "results/tables/case1967_uncoupled_check.csv",
-        "results/tables/case1967_extra_length.csv",
-        "paper_figures/case1967_fig_10.svg",
-        "paper_figures/case1967_fig_4.svg",
-    ] {
+    let files = [
+        table_file(ETA),
+        table_file(CLAIMS),
+        table_file(UNCOUPLED_CHECK),
+        table_file(EXTRA_LENGTH),
+        figure_file(ETA_FIGURES[3].figure, "svg"),
+        figure_file(FIG_4, "svg"),
+    ];
+    for f in &files {
         assert!(first.bytes(f) == second.bytes(f), "{f} differs");
     }
     // Another seed: other gust samples, other η.
     let third = Project::new("runs-c", &case_pipeline(replicates, seed + 1));
     third.run();
-    assert!(
-        first.bytes("results/tables/case1967_eta.csv")
-            != third.bytes("results/tables/case1967_eta.csv")
-    );
+    assert!(first.bytes(&table_file(ETA)) != third.bytes(&table_file(ETA)));
 
-    let eta = first.table("case1967_eta");
+    let eta = first.table(ETA);
     // 29 cases × (β, φ, r) × 2 measures × 2 variant sets.
     assert_eq!(eta.len(), 29 * 3 * 2 * 2);
     for row in &eta {
@@ -400,7 +416,7 @@ fn replicated_program_is_deterministic_and_complete() {
         assert!(lo <= mean && mean <= hi && mean <= num(row, "eta_max"));
         assert!(mean > 0.5 && mean < 2.0, "{row:?}");
     }
-    let claims = first.table("case1967_claims");
+    let claims = first.table(CLAIMS);
     assert_eq!(claims.len(), 10 * 2 * 2);
     let verdicts = ["supported", "not_supported", "inconclusive"];
     assert!(claims
@@ -410,14 +426,16 @@ fn replicated_program_is_deterministic_and_complete() {
     for label in ["pg=spectral", "pg=table_iv"] {
         assert!(eta.iter().any(|r| r["variants"].starts_with(label)));
     }
-    let extra = first.table("case1967_extra_length");
+    let extra = first.table(EXTRA_LENGTH);
     assert!(extra.iter().all(|r| r["coupled_diverged"] == "no"));
     assert!(extra.iter().all(|r| num(r, "duration_s") > 3500.0));
-    for n in (4..=14).filter(|n| *n != 3) {
-        assert!(first
-            .0
-            .join(format!("paper_figures/case1967_fig_{n}.png"))
-            .exists());
+    let eta_figures = ETA_FIGURES.map(|f| f.figure);
+    for f in [FIG_4, FIG_5, FIG_6]
+        .iter()
+        .chain(&eta_figures)
+        .chain(&[FIG_13, FIG_14])
+    {
+        assert!(first.0.join(figure_file(*f, "png")).exists());
     }
 }
 
@@ -429,7 +447,7 @@ fn uncoupled_runs_agree_with_the_lyapunov_rms() {
     // the test asks for 80 % of them and for every miss to be near.
     let project = Project::new("uncoupled", &case_pipeline(8, 5));
     project.run();
-    let rows = project.table("case1967_uncoupled_check");
+    let rows = project.table(UNCOUPLED_CHECK);
     let inside = rows
         .iter()
         .filter(|r| {
