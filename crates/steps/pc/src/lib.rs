@@ -5,12 +5,16 @@
 
 mod assess;
 mod assess_section_6_5;
+mod channels;
+pub mod expansion;
+mod figures;
 mod genmav_turbulence_mc;
-pub mod pc_common;
+mod modes;
 mod pc_convergence;
 mod pc_expand;
 mod pc_monte_carlo;
 mod pc_simulate;
+mod reference;
 
 pub use assess::assess as assess_chapter_5;
 pub use assess_section_6_5::assess_section_6_5;

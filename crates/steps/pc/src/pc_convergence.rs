@@ -6,10 +6,11 @@
 //! high-order expansion and a Gauss-quadrature reference of the exact
 //! parametric solution, and the coefficient energy per order.
 
-use super::pc_common::{
-    covering_range, expansion_input, widened, Convention, Coordinate, ExactReference, PcExpansion,
-    StandardRun, EQ_6_41_INITIAL_STATE, VARIANCE_NOTE,
+use crate::expansion::{
+    expansion_input, Convention, PcExpansion, EQ_6_41_INITIAL_STATE, VARIANCE_NOTE,
 };
+use crate::figures::{covering_range, widened, Coordinate};
+use crate::reference::{ExactReference, StandardRun};
 use anyhow::Context;
 use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
 use mavpc_numerics::polychaos::convergence::{

@@ -4,10 +4,13 @@
 //! expanded-system columns of Tables 6-1…6-4, Table 6-5, and Fig 6-13 — for
 //! the standard expansion and for the labelled "as-published" variant.
 
-use super::pc_common::{
-    cluster_eigenvalue_markers, covering_range, expansion_notes, longitudinal_clusters,
-    longitudinal_indices, modes_table, ratio_magnitude_phase, AsPublishedVariant, Convention,
-    ConventionExpansion, Coordinate, ExpansionSettings, PcExpansion, CLUSTER_NAMES,
+use crate::channels::longitudinal_indices;
+use crate::expansion::{
+    AsPublishedVariant, Convention, ConventionExpansion, ExpansionSettings, PcExpansion,
+};
+use crate::figures::{cluster_eigenvalue_markers, covering_range, Coordinate};
+use crate::modes::{
+    expansion_notes, longitudinal_clusters, modes_table, ratio_magnitude_phase, CLUSTER_NAMES,
 };
 use anyhow::Context;
 use mavpc_aero::models::ModelArtifact;

@@ -10,9 +10,8 @@
 //! dominated by those far tails (E\[θ²\] grows without bound), so no finite
 //! method — PC, Monte Carlo or quadrature — converges to them there.
 
-use super::pc_common::{
-    expansion_input, peak_std, ExactReference, PcExpansion, EQ_6_41_INITIAL_STATE, VARIANCE_NOTE,
-};
+use crate::expansion::{expansion_input, PcExpansion, EQ_6_41_INITIAL_STATE, VARIANCE_NOTE};
+use crate::reference::{peak_std, ExactReference};
 use anyhow::Context;
 use mavpc_engine::bench::{median_seconds, BenchCase, Measurement};
 use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, StepRun};

@@ -4,12 +4,16 @@
 //! and the as-published expansion, and the wider intensity distribution
 //! σ = 2 % (Figs 6-20, 6-21).
 
-use super::pc_common::{
-    bounds_series, channel_moments, cluster_eigenvalue_markers, covering_range,
-    deterministic_start_moments, expansion_input, expansion_notes, longitudinal_clusters,
-    longitudinal_initial_state, modes_table, widened, Channel, Convention, ConventionExpansion,
-    Coordinate, PcExpansion, CLUSTER_NAMES, EQ_6_41_INITIAL_STATE, SIGMA_SHORT, VARIANCE_NOTE,
+use crate::channels::{channel_moments, longitudinal_initial_state, Channel};
+use crate::expansion::{
+    expansion_input, Convention, ConventionExpansion, PcExpansion, EQ_6_41_INITIAL_STATE,
+    SIGMA_SHORT, VARIANCE_NOTE,
 };
+use crate::figures::{
+    bounds_series, cluster_eigenvalue_markers, covering_range, widened, Coordinate,
+};
+use crate::modes::{expansion_notes, longitudinal_clusters, modes_table, CLUSTER_NAMES};
+use crate::reference::deterministic_start_moments;
 use anyhow::Context;
 use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
 use mavpc_numerics::linsys::Vector;
