@@ -5,6 +5,7 @@
 use crate::channels::{channels, Channel};
 use anyhow::Context;
 use mavpc_aero::models::ModelArtifact;
+use mavpc_engine::{InputSpec, Inputs};
 use mavpc_numerics::linsys::ParametricStateSpace;
 use mavpc_numerics::polychaos::{
     expand, Basis, ExpandedSystem, Family, Normalization, RandomParameter,
@@ -202,9 +203,22 @@ impl PcExpansion {
         channels(&self.model, self.u0_m_s)
     }
 }
+
+/// The input slot of the steps downstream of `pc_expand` that takes its
+/// `expansion` artifact.
+pub const EXPANSION_INPUT: &str = "expansion";
+
+/// The inputs of the steps downstream of `pc_expand`: its `expansion`.
+pub fn expansion_inputs() -> Vec<InputSpec> {
+    vec![InputSpec::artifact(
+        EXPANSION_INPUT,
+        "the `expansion` artifact of pc_expand",
+    )]
+}
+
 /// The `expansion` input of the downstream steps.
-pub fn expansion_input(inputs: &mavpc_engine::Inputs) -> anyhow::Result<PcExpansion> {
+pub fn expansion_input(inputs: &Inputs) -> anyhow::Result<PcExpansion> {
     inputs
-        .value("expansion")
+        .value(EXPANSION_INPUT)
         .context("input `expansion`: expected the `expansion` artifact of a pc_expand step")
 }

@@ -4,7 +4,7 @@
 
 use mavpc_numerics::polychaos::modes::ModalClusters;
 use mavpc_numerics::polychaos::StateMoments;
-use mavpc_render::figures::{Figure, Marker, Series, SeriesKind};
+use mavpc_render::figures::{Figure, Legend, Marker, Panel, Series, SeriesKind};
 
 /// Widens a single-panel figure so that its caption fits on the title line.
 pub fn widened(mut figure: Figure) -> Figure {
@@ -115,6 +115,24 @@ pub fn cluster_eigenvalue_markers(
         Marker::Cross
     };
     Series::markers(label, &x, &y, marker).color(k)
+}
+
+/// A panel of eigenvalues in the complex plane: `series` over the
+/// dissertation's axes `published` (x, y), widened to cover every point.
+pub fn eigenvalue_panel(
+    title: impl Into<String>,
+    published: ([f64; 2], [f64; 2]),
+    legend: Legend,
+    series: Vec<Series>,
+) -> Panel {
+    let x = covering_range(published.0, &series, Coordinate::X);
+    let y = covering_range(published.1, &series, Coordinate::Y);
+    let mut panel = Panel::new(title, "Real Axis", "Imaginary Axis")
+        .x_range(x[0], x[1])
+        .y_range(y[0], y[1])
+        .legend(legend);
+    panel.series.extend(series);
+    panel
 }
 
 #[cfg(test)]

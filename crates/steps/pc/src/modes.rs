@@ -7,10 +7,12 @@ use crate::channels::longitudinal_indices;
 use crate::expansion::{ConventionExpansion, PcExpansion};
 use anyhow::Context;
 use mavpc_aero::models::ModelArtifact;
+use mavpc_engine::TableId;
 use mavpc_numerics::linsys::{damping_ratio, natural_frequency, Complex};
 use mavpc_numerics::polychaos::modes::{cluster_modes, ModalClusters};
 use mavpc_numerics::polychaos::ExpandedSystem;
-use mavpc_render::tables::{Cell, Precision, Table};
+use mavpc_render::tables::{Precision, Table};
+use serde::{Deserialize, Serialize};
 
 /// Names of the two clusters of the longitudinal model, by decreasing |λ|.
 pub const CLUSTER_NAMES: [&str; 2] = ["short_period", "phugoid"];
@@ -69,76 +71,106 @@ pub fn expansion_notes(expansion: &PcExpansion, conv: &ConventionExpansion) -> V
     ]
 }
 
+/// One row of a mode list (`ch6_pc_modes`, `ch6_wide_distribution_modes`): a
+/// mode of the model at Ĩ = 0 or an expanded mode, one row per conjugate pair
+/// (the eigenvalue with positive imaginary part).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModeRow {
+    /// The expanded mode's number (none for a parameterized mode).
+    pub mode: Option<usize>,
+    /// `parameterized` or `expanded`.
+    pub system: String,
+    /// One of [`CLUSTER_NAMES`].
+    pub cluster: String,
+    pub eigenvalue_real_per_s: f64,
+    pub eigenvalue_imag_rad_s: f64,
+    pub damping_ratio: f64,
+    pub natural_frequency_rad_s: f64,
+    /// E[ξθ]/E[θ] of the mode's θ expansion (none for a parameterized mode).
+    pub effective_germ: Option<f64>,
+    /// 3.5 + c + s·(effective germ): the intensity the mode represents.
+    pub effective_intensity_pct: Option<f64>,
+    pub effective_intensity_imag_pct: Option<f64>,
+}
+
+impl ModeRow {
+    /// The row of eigenvalue `l` of `cluster`, its effective parameter Ĩ
+    /// `parameter` measured from `reference_pct`.
+    fn new(
+        mode: Option<usize>,
+        system: &str,
+        cluster: usize,
+        l: Complex,
+        effective_germ: Option<f64>,
+        parameter: Option<Complex>,
+        reference_pct: f64,
+    ) -> Self {
+        Self {
+            mode,
+            system: system.to_owned(),
+            cluster: CLUSTER_NAMES[cluster].to_owned(),
+            eigenvalue_real_per_s: l.re,
+            eigenvalue_imag_rad_s: l.im,
+            damping_ratio: damping_ratio(l),
+            natural_frequency_rad_s: natural_frequency(l),
+            effective_germ,
+            effective_intensity_pct: parameter.map(|c| reference_pct + c.re),
+            effective_intensity_imag_pct: parameter.map(|c| c.im),
+        }
+    }
+}
+
 /// Every expanded mode with its eigenvalue and effective intensity, and the
 /// parameterized modes at Ĩ = 0.
 pub fn modes_table(
+    id: TableId<ModeRow>,
     expansion: &PcExpansion,
     conv: &ConventionExpansion,
     clusters: &ModalClusters,
     notes: &[String],
 ) -> Table {
     let reference = expansion.model.model.parameter_reference;
-    let mut t = Table::new(
-        format!("Modes of the expanded system — {}", conv.label),
-        &[
-            "mode",
-            "system",
-            "cluster",
-            "eigenvalue_real_per_s",
-            "eigenvalue_imag_rad_s",
-            "damping_ratio",
-            "natural_frequency_rad_s",
-            "effective_germ",
-            "effective_intensity_pct",
-            "effective_intensity_imag_pct",
-        ],
-    )
-    .with_all_precision(Precision::Significant(5))
-    .with_precision("mode", Precision::Plain);
-    let row =
-        |mode: Cell, system: &str, cluster: usize, l: Complex, germ: Cell, i: Option<Complex>| {
-            vec![
-                mode,
-                system.into(),
-                CLUSTER_NAMES[cluster].into(),
-                l.re.into(),
-                l.im.into(),
-                damping_ratio(l).into(),
-                natural_frequency(l).into(),
-                germ,
-                i.map(|c| reference + c.re).into(),
-                i.map(|c| c.im).into(),
-            ]
-        };
-    for (c, m) in clusters.physical.iter().enumerate() {
-        t.push(row(
-            Cell::Missing,
+    let parameterized = clusters.physical.iter().enumerate().map(|(c, m)| {
+        ModeRow::new(
+            None,
             "parameterized",
             c,
             m.eigenvalue,
-            Cell::Missing,
+            None,
             Some(Complex::new(0.0, 0.0)),
-        ));
-    }
-    for m in &clusters.modes {
-        t.push(row(
-            m.number.into(),
+            reference,
+        )
+    });
+    let expanded = clusters.modes.iter().map(|m| {
+        ModeRow::new(
+            Some(m.number),
             "expanded",
             m.cluster,
             m.eigenvalue,
-            m.effective_germ.map(|g| g.re).into(),
+            m.effective_germ.map(|g| g.re),
             m.effective_parameter,
-        ));
-    }
-    let mut t = t.note(
-        "One row per conjugate pair (the eigenvalue with positive imaginary part). Effective \
-         germ: E[ξθ]/E[θ] of the mode's θ expansion; effective intensity 3.5 + c + s·(that \
-         value), its imaginary part zero up to round-off for a separable expansion.",
-    );
-    for n in notes {
-        t = t.note(n.clone());
-    }
-    t
+            reference,
+        )
+    });
+    let rows: Vec<ModeRow> = parameterized.chain(expanded).collect();
+    let t = id
+        .table(
+            format!("Modes of the expanded system — {}", conv.label),
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(5))
+        .with_precision("mode", Precision::Plain)
+        .note(
+            "One row per conjugate pair (the eigenvalue with positive imaginary part). Effective \
+             germ: E[ξθ]/E[θ] of the mode's θ expansion; effective intensity 3.5 + c + s·(that \
+             value), its imaginary part zero up to round-off for a separable expansion.",
+        );
+    with_notes(t, notes)
+}
+
+/// `table` with `notes` appended.
+pub fn with_notes(table: Table, notes: &[String]) -> Table {
+    notes.iter().fold(table, |t, n| t.note(n.clone()))
 }
 
 /// |a/b| and the phase lead of a over b in degrees, wrapped to [−90°, 270°)

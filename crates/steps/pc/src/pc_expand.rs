@@ -8,17 +8,20 @@ use crate::channels::longitudinal_indices;
 use crate::expansion::{
     AsPublishedVariant, Convention, ConventionExpansion, ExpansionSettings, PcExpansion,
 };
-use crate::figures::{cluster_eigenvalue_markers, covering_range, Coordinate};
+use crate::figures::{cluster_eigenvalue_markers, eigenvalue_panel};
 use crate::modes::{
-    expansion_notes, longitudinal_clusters, modes_table, ratio_magnitude_phase, CLUSTER_NAMES,
+    expansion_notes, longitudinal_clusters, modes_table, ratio_magnitude_phase, with_notes,
+    ModeRow, CLUSTER_NAMES,
 };
 use anyhow::Context;
 use mavpc_aero::models::ModelArtifact;
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
-use mavpc_numerics::linsys::{eigen, Complex};
+use mavpc_engine::{
+    FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
+};
+use mavpc_numerics::linsys::{eigen, Complex, ParametricStateSpace};
 use mavpc_numerics::polychaos::modes::ModalClusters;
 use mavpc_numerics::polychaos::{Family, Normalization};
-use mavpc_render::figures::{Figure, Legend, Marker, Panel, Series};
+use mavpc_render::figures::{Figure, Legend, Marker, Series};
 use mavpc_render::tables::{Cell, Precision, Table};
 
 mavpc_engine::step_params! {
@@ -64,47 +67,98 @@ mavpc_engine::step_params! {
 /// The expansion step.
 pub struct PcExpand;
 
-/// Tables 6-1…6-4: (id, cluster, phases?, caption).
-const MODE_SHAPE_TABLES: [(&str, usize, bool, &str); 4] = [
-    (
-        "table_6_1",
-        0,
-        false,
-        "Magnitudes of state fluctuations relative to θ for short period modes",
-    ),
-    (
-        "table_6_2",
-        0,
-        true,
-        "Phase lead of states relative to θ for short period modes",
-    ),
-    (
-        "table_6_3",
-        1,
-        false,
-        "Magnitudes of state fluctuations relative to θ for phugoid modes",
-    ),
-    (
-        "table_6_4",
-        1,
-        true,
-        "Phase lead of states relative to θ for phugoid modes",
-    ),
+/// What one of Tables 6-1…6-4 shows.
+#[derive(Debug, Clone, Copy)]
+pub struct ModeShapeTable {
+    /// Index into [`CLUSTER_NAMES`].
+    pub cluster: usize,
+    /// Phase leads relative to θ (Tables 6-2, 6-4) rather than magnitude
+    /// ratios (Tables 6-1, 6-3).
+    pub phases: bool,
+    caption: &'static str,
+}
+
+/// Tables 6-1…6-4, in order.
+pub const MODE_SHAPE_TABLES: [ModeShapeTable; 4] = [
+    ModeShapeTable {
+        cluster: 0,
+        phases: false,
+        caption: "Magnitudes of state fluctuations relative to θ for short period modes",
+    },
+    ModeShapeTable {
+        cluster: 0,
+        phases: true,
+        caption: "Phase lead of states relative to θ for short period modes",
+    },
+    ModeShapeTable {
+        cluster: 1,
+        phases: false,
+        caption: "Magnitudes of state fluctuations relative to θ for phugoid modes",
+    },
+    ModeShapeTable {
+        cluster: 1,
+        phases: true,
+        caption: "Phase lead of states relative to θ for phugoid modes",
+    },
 ];
 
-/// Published id of a table for the standard expansion or the variant
-/// (`table_6_1` / `ch6_table_6_1_as_published`; `pc_modes` becomes
-/// `ch6_pc_modes` / `ch6_pc_modes_as_published`).
-fn table_id(base: &str, variant: bool) -> String {
-    let base = if base.starts_with("table_") {
-        base.to_owned()
-    } else {
-        format!("ch6_{base}")
-    };
-    if variant {
-        format!("{}_as_published", base.replace("table_", "ch6_table_"))
-    } else {
-        base
+/// The tables of one expansion.
+pub struct ConventionIds {
+    /// Tables 6-1…6-4, in the order of [`MODE_SHAPE_TABLES`] (their columns
+    /// are the modes of the expansion).
+    pub mode_shapes: [TableId; 4],
+    /// Table 6-5: the θ coefficients of selected phugoid modes (a column per
+    /// mode).
+    pub theta_phases: TableId,
+    /// Every expanded mode: number, cluster, eigenvalue, effective intensity.
+    pub modes: TableId<ModeRow>,
+}
+
+/// The standard expansion's tables.
+pub const STANDARD: ConventionIds = ConventionIds {
+    mode_shapes: [
+        TableId::new("table_6_1"),
+        TableId::new("table_6_2"),
+        TableId::new("table_6_3"),
+        TableId::new("table_6_4"),
+    ],
+    theta_phases: TableId::new("table_6_5"),
+    modes: TableId::new("ch6_pc_modes"),
+};
+
+/// The as-published variant's tables.
+pub const AS_PUBLISHED: ConventionIds = ConventionIds {
+    mode_shapes: [
+        TableId::new("ch6_table_6_1_as_published"),
+        TableId::new("ch6_table_6_2_as_published"),
+        TableId::new("ch6_table_6_3_as_published"),
+        TableId::new("ch6_table_6_4_as_published"),
+    ],
+    theta_phases: TableId::new("ch6_table_6_5_as_published"),
+    modes: TableId::new("ch6_pc_modes_as_published"),
+};
+
+/// The model, the settings and the expanded systems, for the downstream steps.
+pub const EXPANSION: ValueId<PcExpansion> = ValueId::new("expansion");
+/// Fig 6-13: the expanded eigenvalues over the parametric loci.
+pub const FIG_6_13: FigureId = FigureId::new("fig_6_13");
+
+impl ConventionIds {
+    /// The tables of the expansion in `convention`.
+    pub fn of(convention: Convention) -> &'static Self {
+        match convention {
+            Convention::Standard => &STANDARD,
+            Convention::BestFit | Convention::CleanShift => &AS_PUBLISHED,
+        }
+    }
+
+    /// The table of `cluster` with phases or magnitudes.
+    pub fn mode_shape(&self, cluster: usize, phases: bool) -> TableId {
+        let i = MODE_SHAPE_TABLES
+            .iter()
+            .position(|t| t.cluster == cluster && t.phases == phases)
+            .expect("Tables 6-1…6-4 cover magnitudes and phases of both clusters");
+        self.mode_shapes[i]
     }
 }
 
@@ -136,40 +190,15 @@ impl Step for PcExpand {
     }
 
     fn outputs(p: &PcExpandParams) -> Vec<OutputSpec> {
-        let mut out = vec![OutputSpec::internal(
-            "expansion",
-            "the model, the settings and the standard and as-published expanded systems",
-        )];
-        let variants: &[bool] = if p.as_published == AsPublishedVariant::None {
-            &[false]
-        } else {
-            &[false, true]
-        };
-        for &variant in variants {
-            let which = if variant {
-                "as-published variant"
-            } else {
-                "standard expansion"
-            };
-            for (id, _, _, caption) in MODE_SHAPE_TABLES {
-                out.push(OutputSpec::table(
-                    &table_id(id, variant),
-                    format!("{caption} ({which})"),
-                ));
-            }
-            out.push(OutputSpec::table(
-                &table_id("table_6_5", variant),
-                format!("phases of the θ coefficients of selected phugoid modes ({which})"),
-            ));
-            out.push(OutputSpec::table(
-                &table_id("pc_modes", variant),
-                format!("every expanded mode: number, cluster, eigenvalue, effective intensity ({which})"),
-            ));
-        }
-        out.push(OutputSpec::figure(
-            "fig_6_13",
-            "expanded eigenvalues over the parametric loci, short period and phugoid",
-        ));
+        let mut out = vec![EXPANSION
+            .output("the model, the settings and the standard and as-published expanded systems")];
+        let conventions =
+            std::iter::once(Convention::Standard).chain(settings(p).as_published_convention());
+        out.extend(conventions.flat_map(convention_outputs));
+        out.push(
+            FIG_6_13
+                .output("expanded eigenvalues over the parametric loci, short period and phugoid"),
+        );
         out
     }
 
@@ -177,63 +206,92 @@ impl Step for PcExpand {
         let model: ModelArtifact = inputs
             .value("model")
             .context("input `model`: expected the Eq 6-40 model artifact")?;
-        longitudinal_indices(&model)?;
-        let settings = settings(p);
-        let standard = settings.expansion(
+        let expansion = expand_model(p, model)?;
+        let mut out = Outputs::new();
+        let mut clustered = Vec::new();
+        for conv in expansion.conventions() {
+            let clusters = longitudinal_clusters(&expansion.model, &conv.system)?;
+            publish_tables(&mut out, &expansion, conv, &clusters, &p.table_6_5_modes)?;
+            clustered.push((conv, clusters));
+        }
+        out.figure(FIG_6_13, eigenvalue_figure(&expansion, &clustered, p)?);
+        out.value(EXPANSION, &expansion)?;
+        Ok(out)
+    }
+}
+
+/// The tables of the expansion in `convention`.
+fn convention_outputs(convention: Convention) -> Vec<OutputSpec> {
+    let ids = ConventionIds::of(convention);
+    let which = match convention {
+        Convention::Standard => "standard expansion",
+        Convention::BestFit | Convention::CleanShift => "as-published variant",
+    };
+    let mut out: Vec<OutputSpec> = ids
+        .mode_shapes
+        .iter()
+        .zip(MODE_SHAPE_TABLES)
+        .map(|(id, table)| id.output(format!("{} ({which})", table.caption)))
+        .collect();
+    out.push(ids.theta_phases.output(format!(
+        "phases of the θ coefficients of selected phugoid modes ({which})"
+    )));
+    out.push(ids.modes.output(format!(
+        "every expanded mode: number, cluster, eigenvalue, effective intensity ({which})"
+    )));
+    out
+}
+
+/// The standard expansion of `model` and the as-published variant the
+/// parameters ask for.
+fn expand_model(p: &PcExpandParams, model: ModelArtifact) -> anyhow::Result<PcExpansion> {
+    longitudinal_indices(&model)?;
+    let settings = settings(p);
+    let expand = |convention| {
+        settings.expansion(
             &model.model,
-            Convention::Standard,
+            convention,
             p.intensity_std_pct,
             p.order,
             p.normalization,
-        )?;
-        let as_published = settings
-            .as_published_convention()
-            .map(|c| {
-                settings.expansion(
-                    &model.model,
-                    c,
-                    p.intensity_std_pct,
-                    p.order,
-                    p.normalization,
-                )
-            })
-            .transpose()?;
-        let expansion = PcExpansion {
-            model,
-            settings,
-            u0_m_s: p.u0_m_s,
-            standard,
-            as_published,
-        };
+        )
+    };
+    let standard = expand(Convention::Standard)?;
+    let as_published = settings.as_published_convention().map(expand).transpose()?;
+    Ok(PcExpansion {
+        model,
+        settings,
+        u0_m_s: p.u0_m_s,
+        standard,
+        as_published,
+    })
+}
 
-        let mut out = Outputs::new();
-        let mut clustered = Vec::new();
-        for (variant, conv) in expansion.conventions().enumerate() {
-            let variant = variant == 1;
-            let clusters = longitudinal_clusters(&expansion.model, &conv.system)?;
-            let notes = table_notes(&expansion, conv);
-            for (id, cluster, phases, caption) in MODE_SHAPE_TABLES {
-                out.table(
-                    &table_id(id, variant),
-                    mode_shape_table(
-                        &expansion, conv, &clusters, cluster, phases, caption, &notes,
-                    )?,
-                );
-            }
-            out.table(
-                &table_id("table_6_5", variant),
-                theta_phase_table(&expansion, conv, &clusters, &p.table_6_5_modes, &notes)?,
-            );
-            out.table(
-                &table_id("pc_modes", variant),
-                modes_table(&expansion, conv, &clusters, &notes),
-            );
-            clustered.push((conv, clusters));
-        }
-        out.figure("fig_6_13", eigenvalue_figure(&expansion, &clustered, p)?);
-        out.value("expansion", &expansion)?;
-        Ok(out)
+/// Tables 6-1…6-5 and the mode list of one expansion.
+fn publish_tables(
+    out: &mut Outputs,
+    expansion: &PcExpansion,
+    conv: &ConventionExpansion,
+    clusters: &ModalClusters,
+    table_6_5_modes: &[usize],
+) -> anyhow::Result<()> {
+    let ids = ConventionIds::of(conv.convention);
+    let notes = table_notes(expansion, conv);
+    for (id, table) in ids.mode_shapes.iter().zip(MODE_SHAPE_TABLES) {
+        out.table(
+            id,
+            mode_shape_table(expansion, conv, clusters, table, &notes)?,
+        );
     }
+    out.table(
+        ids.theta_phases,
+        theta_phase_table(expansion, conv, clusters, table_6_5_modes, &notes)?,
+    );
+    out.table(
+        ids.modes,
+        modes_table(ids.modes, expansion, conv, clusters, &notes),
+    );
+    Ok(())
 }
 
 /// Notes of the tables of one convention: the expansion and how it relates
@@ -270,11 +328,14 @@ fn mode_shape_table(
     expansion: &PcExpansion,
     conv: &ConventionExpansion,
     clusters: &ModalClusters,
-    cluster: usize,
-    phases: bool,
-    caption: &str,
+    table: ModeShapeTable,
     notes: &[String],
 ) -> anyhow::Result<Table> {
+    let ModeShapeTable {
+        cluster,
+        phases,
+        caption,
+    } = table;
     let idx = longitudinal_indices(&expansion.model)?;
     let terms = conv.system.n_terms();
     let suffix = if phases { "_deg" } else { "" };
@@ -294,6 +355,7 @@ fn mode_shape_table(
             .iter()
             .map(|m| shape(idx.map(|i| m.component(terms, i, 0)), expansion.u0_m_s)),
     );
+    // One column per mode of the cluster: the columns depend on the expansion.
     let mut t = Table::new(format!("{caption} — {}", conv.label), &column_refs)
         .with_all_precision(Precision::Significant(4))
         .with_precision("state", Precision::Plain);
@@ -306,7 +368,7 @@ fn mode_shape_table(
         );
         t.push(cells);
     }
-    let mut t = t.note(format!(
+    let t = t.note(format!(
         "Parameterized: the {} eigenvector of the model at I = {} % (Ĩ = 0). Expanded: the \
          0th-order coefficients u_0, α_0 = w_0/U0, q_0 relative to θ_0 (U0 = {} m/s), in the \
          model's units (m/s per rad, rad per rad, rad/s per rad){}.",
@@ -319,10 +381,7 @@ fn mode_shape_table(
             ""
         }
     ));
-    for n in notes {
-        t = t.note(n.clone());
-    }
-    Ok(t)
+    Ok(with_notes(t, notes))
 }
 
 /// Table 6-5: phases (and magnitudes) of θ_k relative to θ_0 for the listed
@@ -348,6 +407,7 @@ fn theta_phase_table(
             .map(|m| format!("mode_{}_relative_magnitude", m.number)),
     );
     let column_refs: Vec<&str> = columns.iter().map(String::as_str).collect();
+    // Two columns per listed mode: the columns depend on the parameters.
     let mut t = Table::new(
         format!("Phase lag of states of expanded system — {}", conv.label),
         &column_refs,
@@ -369,18 +429,19 @@ fn theta_phase_table(
         cells.extend(ratios.iter().map(|r| Cell::from(r.0)));
         t.push(cells);
     }
-    let mut t = t.note(format!(
+    let t = t.note(format!(
         "θ_k relative to θ_0 (phase in degrees wrapped to [−90°, 270°); magnitudes depend on the \
          basis scaling, here {:?}). For any standard expansion of a model linear in Ĩ, \
          θ_k/θ_0 = φ_k(x)/⟨φ_k²⟩ at the mode's Gauss node x is real, so every phase is 0° or 180° \
          up to round-off.",
         conv.system.basis.normalization()
     ));
-    for n in notes {
-        t = t.note(n.clone());
-    }
-    Ok(t)
+    Ok(with_notes(t, notes))
 }
+
+/// The dissertation's axes of Fig 6-13: short period, phugoid (x, y).
+const FIG_6_13_AXES: [([f64; 2], [f64; 2]); 2] =
+    [([-6.0, 2.0], [-15.0, 15.0]), ([-1.5, 1.5], [-1.0, 1.0])];
 
 /// Fig 6-13: expanded eigenvalues (both conjugates) over the parametric
 /// loci, short period left, phugoid right.
@@ -390,7 +451,6 @@ fn eigenvalue_figure(
     p: &PcExpandParams,
 ) -> anyhow::Result<Figure> {
     let model = &expansion.model.model;
-    let reference = model.parameter_reference;
     let (lo, hi) = (p.locus_intensity_min_pct, p.locus_intensity_max_pct);
     anyhow::ensure!(
         lo.is_finite() && hi.is_finite() && lo < hi,
@@ -402,78 +462,40 @@ fn eigenvalue_figure(
         .iter()
         .map(|m| m.eigenvalue)
         .collect();
-    // Per cluster, the branch with Im λ ≥ 0 nearest to the cluster centre.
-    let mut loci: Vec<Vec<Complex>> = vec![Vec::new(); centres.len()];
-    let samples = 201;
-    for s in 0..samples {
-        let intensity = lo + (hi - lo) * s as f64 / (samples - 1) as f64;
-        let modes = eigen(&model.a_at(intensity - reference))
-            .map_err(|e| anyhow::anyhow!("parametric eigenvalues at I = {intensity} %: {e}"))?;
-        for (c, centre) in centres.iter().enumerate() {
-            let nearest = modes
-                .iter()
-                .map(|m| m.eigenvalue)
-                .filter(|l| l.im >= 0.0)
-                .min_by(|a, b| (a - centre).norm().total_cmp(&(b - centre).norm()));
-            loci[c].extend(nearest);
-        }
-    }
-    let published = [([-6.0, 2.0], [-15.0, 15.0]), ([-1.5, 1.5], [-1.0, 1.0])];
-    let mut panels = Vec::new();
-    for (c, upper) in loci.iter().enumerate() {
-        // Upper branch, a break, then its conjugate.
-        let mut xs: Vec<f64> = upper.iter().map(|l| l.re).collect();
-        let mut ys: Vec<f64> = upper.iter().map(|l| l.im).collect();
-        xs.push(f64::NAN);
-        ys.push(f64::NAN);
-        xs.extend(upper.iter().map(|l| l.re));
-        ys.extend(upper.iter().map(|l| -l.im));
-        let mut series = vec![
-            Series::line(format!("parametric, I = {lo}…{hi} %"), &xs, &ys)
-                .color(6)
-                .dotted(),
-            Series::markers(
-                format!("parametric, I = {reference} %"),
-                &[centres[c].re, centres[c].re],
-                &[centres[c].im, -centres[c].im],
-                Marker::Square,
+    let loci = parametric_loci(model, &centres, lo, hi)?;
+    let panels = loci
+        .iter()
+        .zip(&centres)
+        .enumerate()
+        .map(|(c, (upper, centre))| {
+            let mut series = locus_series(upper, *centre, lo, hi, model.parameter_reference);
+            series.extend(clustered.iter().enumerate().map(|(k, (conv, clusters))| {
+                cluster_eigenvalue_markers(
+                    clusters,
+                    c,
+                    format!("expanded, {}", conv.convention.short_label()),
+                    k,
+                )
+            }));
+            eigenvalue_panel(
+                if c == 0 {
+                    "Short period modes"
+                } else {
+                    "Phugoid modes"
+                },
+                FIG_6_13_AXES[c],
+                // One legend serves both panels (same series, same colours): in
+                // the dissertation's phugoid axes any legend box would cover a
+                // branch.
+                if c == 0 {
+                    Legend::LowerRight
+                } else {
+                    Legend::Hidden
+                },
+                series,
             )
-            .color(6),
-        ];
-        for (k, (conv, clusters)) in clustered.iter().enumerate() {
-            series.push(cluster_eigenvalue_markers(
-                clusters,
-                c,
-                format!("expanded, {}", conv.convention.short_label()),
-                k,
-            ));
-        }
-        let (px, py) = published[c];
-        let x_range = covering_range(px, &series, Coordinate::X);
-        let y_range = covering_range(py, &series, Coordinate::Y);
-        let mut panel = Panel::new(
-            if c == 0 {
-                "Short period modes"
-            } else {
-                "Phugoid modes"
-            },
-            "Real Axis",
-            "Imaginary Axis",
-        )
-        .x_range(x_range[0], x_range[1])
-        .y_range(y_range[0], y_range[1])
-        // One legend serves both panels (same series, same colours): in the
-        // dissertation's phugoid axes any legend box would cover a branch.
-        .legend(if c == 0 {
-            Legend::LowerRight
-        } else {
-            Legend::Hidden
-        });
-        for s in series {
-            panel.push(s);
-        }
-        panels.push(panel);
-    }
+        })
+        .collect();
     let names: Vec<&str> = clustered
         .iter()
         .map(|(c, _)| c.convention.short_label())
@@ -488,4 +510,60 @@ fn eigenvalue_figure(
         panels,
     )
     .with_footnote(expansion.provenance()))
+}
+
+/// Per mode cluster, the parametric eigenvalue with Im λ ≥ 0 nearest to the
+/// cluster's centre (its mode at Ĩ = 0), for I from `lo` to `hi` %.
+fn parametric_loci(
+    model: &ParametricStateSpace,
+    centres: &[Complex],
+    lo: f64,
+    hi: f64,
+) -> anyhow::Result<Vec<Vec<Complex>>> {
+    let reference = model.parameter_reference;
+    let mut loci: Vec<Vec<Complex>> = vec![Vec::new(); centres.len()];
+    let samples = 201;
+    for s in 0..samples {
+        let intensity = lo + (hi - lo) * s as f64 / (samples - 1) as f64;
+        let modes = eigen(&model.a_at(intensity - reference))
+            .map_err(|e| anyhow::anyhow!("parametric eigenvalues at I = {intensity} %: {e}"))?;
+        for (locus, centre) in loci.iter_mut().zip(centres) {
+            let nearest = modes
+                .iter()
+                .map(|m| m.eigenvalue)
+                .filter(|l| l.im >= 0.0)
+                .min_by(|a, b| (a - centre).norm().total_cmp(&(b - centre).norm()));
+            locus.extend(nearest);
+        }
+    }
+    Ok(loci)
+}
+
+/// A parametric locus over I = `lo`…`hi` % (the upper branch, a break, then
+/// its conjugate; dotted) and the mode at the reference intensity (squares).
+fn locus_series(
+    upper: &[Complex],
+    centre: Complex,
+    lo: f64,
+    hi: f64,
+    reference: f64,
+) -> Vec<Series> {
+    let mut xs: Vec<f64> = upper.iter().map(|l| l.re).collect();
+    let mut ys: Vec<f64> = upper.iter().map(|l| l.im).collect();
+    xs.push(f64::NAN);
+    ys.push(f64::NAN);
+    xs.extend(upper.iter().map(|l| l.re));
+    ys.extend(upper.iter().map(|l| -l.im));
+    vec![
+        Series::line(format!("parametric, I = {lo}…{hi} %"), &xs, &ys)
+            .color(6)
+            .dotted(),
+        Series::markers(
+            format!("parametric, I = {reference} %"),
+            &[centre.re, centre.re],
+            &[centre.im, -centre.im],
+            Marker::Square,
+        )
+        .color(6),
+    ]
 }

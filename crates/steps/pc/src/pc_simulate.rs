@@ -6,23 +6,25 @@
 
 use crate::channels::{channel_moments, longitudinal_initial_state, Channel};
 use crate::expansion::{
-    expansion_input, Convention, ConventionExpansion, PcExpansion, EQ_6_41_INITIAL_STATE,
-    SIGMA_SHORT, VARIANCE_NOTE,
+    expansion_input, expansion_inputs, Convention, ConventionExpansion, PcExpansion,
+    EQ_6_41_INITIAL_STATE, SIGMA_SHORT, VARIANCE_NOTE,
 };
 use crate::figures::{
-    bounds_series, cluster_eigenvalue_markers, covering_range, widened, Coordinate,
+    bounds_series, cluster_eigenvalue_markers, covering_range, eigenvalue_panel, widened,
+    Coordinate,
 };
-use crate::modes::{expansion_notes, longitudinal_clusters, modes_table, CLUSTER_NAMES};
+use crate::modes::{expansion_notes, longitudinal_clusters, modes_table, ModeRow, CLUSTER_NAMES};
 use crate::reference::deterministic_start_moments;
 use anyhow::Context;
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_engine::{FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId};
 use mavpc_numerics::linsys::Vector;
 use mavpc_numerics::polychaos::density::sample_germ;
 use mavpc_numerics::polychaos::modes::ModalClusters;
 use mavpc_numerics::polychaos::simulate::propagate;
 use mavpc_numerics::polychaos::{simulate_expanded, InputHistory, StateMoments, TimeGrid};
 use mavpc_render::figures::{Figure, Legend, Panel, Series};
-use mavpc_render::tables::{Cell, Precision, Table};
+use mavpc_render::tables::{Precision, Table};
+use serde::{Deserialize, Serialize};
 
 mavpc_engine::step_params! {
     /// Parameters of `pc_simulate`.
@@ -72,41 +74,120 @@ mavpc_engine::step_params! {
 /// The simulation step.
 pub struct PcSimulate;
 
-const MODAL_FIGURES: [(&str, &str); 12] = [
-    ("fig_5_1", "u under one mode, mean ± 3σ"),
+/// Fig 5-1: u under one mode, mean ± 3σ.
+pub const FIG_5_1: FigureId = FigureId::new("fig_5_1");
+/// Fig 5-2: Fig 5-1 over Monte Carlo runs of the parametric model.
+pub const FIG_5_2: FigureId = FigureId::new("fig_5_2");
+/// Fig 5-3: mean, σ and skewness of u under one mode.
+pub const FIG_5_3: FigureId = FigureId::new("fig_5_3");
+/// Fig 5-4: q under a short-period mode, initial uncertainty.
+pub const FIG_5_4: FigureId = FigureId::new("fig_5_4");
+/// Fig 5-5: q bounds under two phugoid modes.
+pub const FIG_5_5: FigureId = FigureId::new("fig_5_5");
+/// Fig 5-6: θ mean and σ under two short-period modes.
+pub const FIG_5_6: FigureId = FigureId::new("fig_5_6");
+/// Fig 6-14: the mean of the states under one short-period mode.
+pub const FIG_6_14: FigureId = FigureId::new("fig_6_14");
+/// Fig 6-15: mean and bounds under every short-period mode.
+pub const FIG_6_15: FigureId = FigureId::new("fig_6_15");
+/// Fig 6-16: the mean of the states under one phugoid mode.
+pub const FIG_6_16: FigureId = FigureId::new("fig_6_16");
+/// Fig 6-17: mean and bounds under every phugoid mode.
+pub const FIG_6_17: FigureId = FigureId::new("fig_6_17");
+/// Fig 6-18: the Eq 6-41 example over the long window.
+pub const FIG_6_18: FigureId = FigureId::new("fig_6_18");
+/// Fig 6-19: the Eq 6-41 example, the first seconds.
+pub const FIG_6_19: FigureId = FigureId::new("fig_6_19");
+/// Fig 6-20: expanded eigenvalues for σ = 1 % and the wider σ.
+pub const FIG_6_20: FigureId = FigureId::new("fig_6_20");
+/// Fig 6-21: mean and bounds under the stable phugoid modes of the wider σ.
+pub const FIG_6_21: FigureId = FigureId::new("fig_6_21");
+/// Fig 5-2: how many Monte Carlo runs leave the mean ± 3σ bounds.
+pub const MONTE_CARLO_RUNS: TableId<MonteCarloRunsRow> = TableId::new("ch5_monte_carlo_runs");
+/// Eq 6-41 example: mean and 3σ at selected times, both conventions.
+pub const EXAMPLE_SIMULATION: TableId<ExampleRow> = TableId::new("ch6_example_simulation");
+/// Eq 6-41 example: extremes of mean ± 3σ per window, both conventions.
+pub const EXAMPLE_ENVELOPES: TableId<EnvelopeRow> = TableId::new("ch6_example_envelopes");
+/// Sec 6.5.7: the modes of the expansion with the wider intensity distribution.
+pub const WIDE_DISTRIBUTION_MODES: TableId<ModeRow> = TableId::new("ch6_wide_distribution_modes");
+
+/// The figures of single modes excited, in the order of the outputs.
+const MODAL_FIGURES: [(FigureId, &str); 12] = [
+    (FIG_5_1, "u under one mode, mean ± 3σ"),
     (
-        "fig_5_2",
+        FIG_5_2,
         "Fig 5-1 overlaid on Monte Carlo runs of the parametric model",
     ),
-    ("fig_5_3", "mean, σ and skewness of u under one mode"),
+    (FIG_5_3, "mean, σ and skewness of u under one mode"),
+    (FIG_5_4, "q under a short-period mode: initial uncertainty"),
+    (FIG_5_5, "q bounds under two phugoid modes"),
+    (FIG_5_6, "θ mean and σ under two short-period modes"),
     (
-        "fig_5_4",
-        "q under a short-period mode: initial uncertainty",
-    ),
-    ("fig_5_5", "q bounds under two phugoid modes"),
-    ("fig_5_6", "θ mean and σ under two short-period modes"),
-    (
-        "fig_6_14",
+        FIG_6_14,
         "mean of all four states for one short period mode",
     ),
     (
-        "fig_6_15",
+        FIG_6_15,
         "mean and bounds of the states for all short period modes",
     ),
-    ("fig_6_16", "mean of all four states for one phugoid mode"),
+    (FIG_6_16, "mean of all four states for one phugoid mode"),
     (
-        "fig_6_17",
+        FIG_6_17,
         "mean and bounds of the states for all phugoid modes",
     ),
+    (FIG_6_20, "expanded eigenvalues for σ = 1 % and the wider σ"),
     (
-        "fig_6_20",
-        "expanded eigenvalues for σ = 1 % and the wider σ",
-    ),
-    (
-        "fig_6_21",
+        FIG_6_21,
         "mean and bounds under the stable phugoid modes of the wider σ",
     ),
 ];
+
+/// The Fig 5-2 count of Monte Carlo runs outside the mean ± 3σ bounds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MonteCarloRunsRow {
+    pub mode: usize,
+    pub runs: usize,
+    /// Runs that leave mean ± 3σ at some output time.
+    pub runs_outside_bounds: usize,
+    pub max_fraction_outside_at_one_time: f64,
+    /// Share of all (run, output time) samples outside.
+    pub fraction_of_samples_outside: f64,
+    pub seed: u64,
+}
+
+/// Mean and 3σ of u, α, q, θ at one time of the Eq 6-41 example.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExampleRow {
+    /// The expansion's [`Convention::id`].
+    pub convention: String,
+    pub time_s: f64,
+    pub u_mean_m_s: f64,
+    pub u_three_sigma_m_s: f64,
+    pub alpha_mean_deg: f64,
+    pub alpha_three_sigma_deg: f64,
+    pub q_mean_deg_s: f64,
+    pub q_three_sigma_deg_s: f64,
+    pub theta_mean_deg: f64,
+    pub theta_three_sigma_deg: f64,
+}
+
+/// The envelope of the Eq 6-41 example over one window: min of mean − 3σ and
+/// max of mean + 3σ of u, α, q, θ.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EnvelopeRow {
+    /// The expansion's [`Convention::id`].
+    pub convention: String,
+    /// The window 0…`window_s`.
+    pub window_s: f64,
+    pub u_min_m_s: f64,
+    pub u_max_m_s: f64,
+    pub alpha_min_deg: f64,
+    pub alpha_max_deg: f64,
+    pub q_min_deg_s: f64,
+    pub q_max_deg_s: f64,
+    pub theta_min_deg: f64,
+    pub theta_max_deg: f64,
+}
 
 impl Step for PcSimulate {
     type Params = PcSimulateParams;
@@ -116,120 +197,46 @@ impl Step for PcSimulate {
         "PC simulations (Sec 5.4.2, 6.5.4-6.5.7): modal responses, Eq 6-41 example, σ = 2 %, Figs 5-1…5-6, 6-14…6-21";
 
     fn inputs() -> Vec<InputSpec> {
-        vec![InputSpec::artifact(
-            "expansion",
-            "the `expansion` artifact of pc_expand",
-        )]
+        expansion_inputs()
     }
 
     fn outputs(_: &PcSimulateParams) -> Vec<OutputSpec> {
         let mut out: Vec<OutputSpec> = MODAL_FIGURES
             .iter()
-            .map(|(id, doc)| OutputSpec::figure(id, *doc))
+            .map(|(id, doc)| id.output(*doc))
             .collect();
-        out.push(OutputSpec::figure(
-            "fig_6_18",
-            "Eq 6-41 example, mean ± 3σ of u, α, q, θ over the long window",
-        ));
-        out.push(OutputSpec::figure(
-            "fig_6_19",
-            "Eq 6-41 example, the first seconds",
-        ));
-        out.push(OutputSpec::table(
-            "ch5_monte_carlo_runs",
-            "Fig 5-2: how many Monte Carlo runs leave the mean ± 3σ bounds",
-        ));
-        out.push(OutputSpec::table(
-            "ch6_example_simulation",
-            "Eq 6-41 example: mean and 3σ of u, α, q, θ at selected times, both conventions",
-        ));
-        out.push(OutputSpec::table(
-            "ch6_example_envelopes",
-            "Eq 6-41 example: extremes of mean ± 3σ per window, both conventions",
-        ));
-        out.push(OutputSpec::table(
-            "ch6_wide_distribution_modes",
-            "modes of the expansion with the wider intensity distribution",
-        ));
+        out.extend([
+            FIG_6_18.output("Eq 6-41 example, mean ± 3σ of u, α, q, θ over the long window"),
+            FIG_6_19.output("Eq 6-41 example, the first seconds"),
+            MONTE_CARLO_RUNS
+                .output("Fig 5-2: how many Monte Carlo runs leave the mean ± 3σ bounds"),
+            EXAMPLE_SIMULATION.output(
+                "Eq 6-41 example: mean and 3σ of u, α, q, θ at selected times, both conventions",
+            ),
+            EXAMPLE_ENVELOPES
+                .output("Eq 6-41 example: extremes of mean ± 3σ per window, both conventions"),
+            WIDE_DISTRIBUTION_MODES
+                .output("modes of the expansion with the wider intensity distribution"),
+        ]);
         out
     }
 
     fn run(p: &PcSimulateParams, inputs: &Inputs, ctx: &StepContext) -> anyhow::Result<Outputs> {
         let expansion = expansion_input(inputs)?;
         let channels = expansion.channels()?;
-        let note = expansion.provenance();
-        let standard = &expansion.standard;
-        let clusters = longitudinal_clusters(&expansion.model, &standard.system)?;
-        let short_grid = TimeGrid::to_horizon(p.short_period_dt_s, p.short_period_horizon_s)?;
-        let long_grid = TimeGrid::to_horizon(p.phugoid_dt_s, p.phugoid_horizon_s)?;
         ctx.set_work(4, "simulation groups");
-        let short = ModalResponses::new(standard, &clusters, &short_grid, &channels)?;
-        let long = ModalResponses::new(standard, &clusters, &long_grid, &channels)?;
+        let study = ModalStudy::new(&expansion, &channels, p)?;
         ctx.advance(1);
 
         let mut out = Outputs::new();
-        out.figure(
-            "fig_6_14",
-            mean_figure(
-                &short,
-                p.short_period_mode,
-                "short period",
-                &channels,
-                &note,
-            )?,
-        );
-        out.figure(
-            "fig_6_15",
-            cluster_bounds_figure(
-                &short,
-                &clusters,
-                0,
-                &channels,
-                standard,
-                &note,
-                "short period",
-            )?,
-        );
-        out.figure(
-            "fig_6_16",
-            mean_figure(&long, p.phugoid_mode, "phugoid", &channels, &note)?,
-        );
-        out.figure(
-            "fig_6_17",
-            cluster_bounds_figure(&long, &clusters, 1, &channels, standard, &note, "phugoid")?,
-        );
-        chapter_5_figures(&mut out, p, &expansion, &clusters, &short, &long, &channels)?;
+        modal_figures(&mut out, p, &study)?;
+        chapter_5_figures(&mut out, p, &study)?;
         ctx.advance(1);
 
         example(&mut out, p, &expansion, &channels)?;
         ctx.advance(1);
 
-        let wide = expansion.settings.expansion(
-            &expansion.model.model,
-            Convention::Standard,
-            p.wide_intensity_std_pct,
-            expansion.settings.order,
-            expansion.settings.normalization,
-        )?;
-        let wide_clusters = longitudinal_clusters(&expansion.model, &wide.system)?;
-        out.figure(
-            "fig_6_20",
-            wide_eigenvalue_figure(standard, &clusters, &wide, &wide_clusters, &note),
-        );
-        let wide_long = ModalResponses::new(&wide, &wide_clusters, &long_grid, &channels)?;
-        out.figure(
-            "fig_6_21",
-            stable_phugoid_figure(&wide, &wide_clusters, &wide_long, &channels, &note)?,
-        );
-        out.table(
-            "ch6_wide_distribution_modes",
-            modes_table(
-                &expansion,
-                &wide,
-                &wide_clusters,
-                &expansion_notes(&expansion, &wide),
-            ),
-        );
+        wide_distribution(&mut out, p, &study)?;
         ctx.advance(1);
         Ok(out)
     }
@@ -238,6 +245,7 @@ impl Step for PcSimulate {
 /// The response of every expanded mode excited alone (initial state the
 /// real part of its unit-norm eigenvector): moments of each channel.
 struct ModalResponses {
+    grid: TimeGrid,
     times_s: Vec<f64>,
     /// Per mode number − 1, per channel, per time.
     moments: Vec<Vec<Vec<StateMoments>>>,
@@ -247,7 +255,7 @@ impl ModalResponses {
     fn new(
         conv: &ConventionExpansion,
         clusters: &ModalClusters,
-        grid: &TimeGrid,
+        grid: TimeGrid,
         channels: &[Channel],
     ) -> anyhow::Result<Self> {
         let moments = clusters
@@ -255,12 +263,13 @@ impl ModalResponses {
             .iter()
             .map(|m| {
                 let trajectory =
-                    simulate_expanded(&conv.system, &m.initial_state(), grid, &InputHistory::Zero)
+                    simulate_expanded(&conv.system, &m.initial_state(), &grid, &InputHistory::Zero)
                         .with_context(|| format!("simulating mode {}", m.number))?;
                 channel_moments(&conv.system, &trajectory, channels)
             })
             .collect::<anyhow::Result<Vec<_>>>()?;
         Ok(Self {
+            grid,
             times_s: grid.times_s(),
             moments,
         })
@@ -290,12 +299,95 @@ impl ModalResponses {
     }
 }
 
+/// The standard expansion's modes, each excited alone, over the
+/// short-period and the phugoid windows.
+struct ModalStudy<'a> {
+    expansion: &'a PcExpansion,
+    channels: &'a [Channel],
+    clusters: ModalClusters,
+    short: ModalResponses,
+    long: ModalResponses,
+    /// The expansion's provenance, every figure's footnote.
+    note: String,
+}
+
+impl<'a> ModalStudy<'a> {
+    fn new(
+        expansion: &'a PcExpansion,
+        channels: &'a [Channel],
+        p: &PcSimulateParams,
+    ) -> anyhow::Result<Self> {
+        let standard = &expansion.standard;
+        let clusters = longitudinal_clusters(&expansion.model, &standard.system)?;
+        let short_grid = TimeGrid::to_horizon(p.short_period_dt_s, p.short_period_horizon_s)?;
+        let long_grid = TimeGrid::to_horizon(p.phugoid_dt_s, p.phugoid_horizon_s)?;
+        Ok(Self {
+            short: ModalResponses::new(standard, &clusters, short_grid, channels)?,
+            long: ModalResponses::new(standard, &clusters, long_grid, channels)?,
+            expansion,
+            channels,
+            clusters,
+            note: expansion.provenance(),
+        })
+    }
+
+    /// Index of channel `name`.
+    fn channel(&self, name: &str) -> usize {
+        self.channels
+            .iter()
+            .position(|c| c.name == name)
+            .unwrap_or(0)
+    }
+}
+
 /// A modal figure's caption: the dissertation's title, what is shown, and
 /// how the mode is excited (alone, from the real part of its eigenvector of
 /// unit 2-norm in the model's units, so that the response is Re(v e^{λt})
 /// and its scale is arbitrary) and σ computed.
 fn modal_caption(title: &str, detail: &str) -> String {
     format!("{title} ({detail}; x(0) = Re v, v the unit-norm eigenvector; {SIGMA_SHORT})")
+}
+
+/// A one-panel modal figure under its [`modal_caption`], widened.
+fn modal_figure(title: &str, detail: &str, panel: Panel, note: &str) -> Figure {
+    widened(Figure::single(modal_caption(title, detail), panel).with_footnote(note))
+}
+
+/// Figs 6-14…6-17: the mean of every channel under one short-period and one
+/// phugoid mode, and the bounds under every mode of each cluster.
+fn modal_figures(
+    out: &mut Outputs,
+    p: &PcSimulateParams,
+    study: &ModalStudy,
+) -> anyhow::Result<()> {
+    for (mean_id, bounds_id, responses, mode, cluster, kind) in [
+        (
+            FIG_6_14,
+            FIG_6_15,
+            &study.short,
+            p.short_period_mode,
+            0,
+            "short period",
+        ),
+        (
+            FIG_6_16,
+            FIG_6_17,
+            &study.long,
+            p.phugoid_mode,
+            1,
+            "phugoid",
+        ),
+    ] {
+        out.figure(
+            mean_id,
+            mean_figure(responses, mode, kind, study.channels, &study.note)?,
+        );
+        out.figure(
+            bounds_id,
+            cluster_bounds_figure(responses, study, cluster, kind)?,
+        );
+    }
+    Ok(())
 }
 
 /// Figs 6-14 and 6-16: the mean of every channel under one mode.
@@ -315,15 +407,11 @@ fn mean_figure(
         let mean: Vec<f64> = m.iter().map(|s| s.mean).collect();
         panel.push(Series::line(c.label, t, &mean).color(i));
     }
-    Ok(widened(
-        Figure::single(
-            modal_caption(
-                &format!("Mean values of all 4 states for one {kind} mode"),
-                &format!("mode {mode}, standard expansion"),
-            ),
-            panel,
-        )
-        .with_footnote(note),
+    Ok(modal_figure(
+        &format!("Mean values of all 4 states for one {kind} mode"),
+        &format!("mode {mode}, standard expansion"),
+        panel,
+        note,
     ))
 }
 
@@ -331,18 +419,19 @@ fn mean_figure(
 /// cluster.
 fn cluster_bounds_figure(
     responses: &ModalResponses,
-    clusters: &ModalClusters,
+    study: &ModalStudy,
     cluster: usize,
-    channels: &[Channel],
-    conv: &ConventionExpansion,
-    note: &str,
     kind: &str,
 ) -> anyhow::Result<Figure> {
-    let numbers: Vec<usize> = clusters.in_cluster(cluster).map(|m| m.number).collect();
+    let numbers: Vec<usize> = study
+        .clusters
+        .in_cluster(cluster)
+        .map(|m| m.number)
+        .collect();
     bounds_grid(
         responses,
         &numbers,
-        channels,
+        study.channels,
         modal_caption(
             &format!(
                 "Mean and variance bounds of longitudinal states for all {} {kind} modes",
@@ -350,11 +439,23 @@ fn cluster_bounds_figure(
             ),
             &format!(
                 "solid: mean, dashed: mean ± 3σ; {}",
-                conv.convention.short_label()
+                study.expansion.standard.convention.short_label()
             ),
         ),
-        note,
+        &study.note,
     )
+}
+
+/// The panel of channel `c`, the `i`-th, over 0…`window_s` (the legend on
+/// the first panel only).
+fn channel_panel(i: usize, c: &Channel, window_s: f64) -> Panel {
+    Panel::new(c.label, "Time (s)", c.label)
+        .x_range(0.0, window_s)
+        .legend(if i == 0 {
+            Legend::UpperRight
+        } else {
+            Legend::Hidden
+        })
 }
 
 /// Four panels (one per channel), mean and bounds of each listed mode.
@@ -368,151 +469,147 @@ fn bounds_grid(
     let horizon = responses.horizon();
     let mut panels = Vec::new();
     for (i, c) in channels.iter().enumerate() {
-        let mut panel = Panel::new(c.label, "Time (s)", c.label)
-            .x_range(0.0, horizon)
-            .legend(if i == 0 {
-                Legend::UpperRight
-            } else {
-                Legend::Hidden
-            });
+        let mut panel = channel_panel(i, c, horizon);
         for (k, &number) in numbers.iter().enumerate() {
             let (t, m) = responses.window(number, i, horizon)?;
-            for s in bounds_series(&format!("mode {number}"), "", t, m, k) {
-                panel.push(s);
-            }
+            panel
+                .series
+                .extend(bounds_series(&format!("mode {number}"), "", t, m, k));
         }
         panels.push(panel);
     }
     Ok(Figure::grid(caption, 2, panels).with_footnote(note))
 }
 
-/// Index of channel `name`.
-fn channel(channels: &[Channel], name: &str) -> usize {
-    channels.iter().position(|c| c.name == name).unwrap_or(0)
-}
-
 /// Figs 5-1…5-6 and the Fig 5-2 Monte Carlo count.
 fn chapter_5_figures(
     out: &mut Outputs,
     p: &PcSimulateParams,
-    expansion: &PcExpansion,
-    clusters: &ModalClusters,
-    short: &ModalResponses,
-    long: &ModalResponses,
-    channels: &[Channel],
+    study: &ModalStudy,
 ) -> anyhow::Result<()> {
-    let note = expansion.provenance();
     let (u, q, theta) = (
-        channel(channels, "u"),
-        channel(channels, "q"),
-        channel(channels, "theta"),
+        study.channel("u"),
+        study.channel("q"),
+        study.channel("theta"),
     );
     let mode = p.fig_5_1_mode;
-    let (t, m) = long.window(mode, u, 60.0)?;
-    let bounds = bounds_series("Mean", "Variance Bounds (mean ± 3σ)", t, m, 0);
-    let mut fig_5_1 = Panel::new(format!("Mode {mode}"), "Time (s)", "U (m/s)")
-        .x_range(0.0, 60.0)
-        .legend(Legend::LowerRight);
-    for s in bounds.iter().cloned() {
-        fig_5_1.push(s);
-    }
-    out.figure(
-        "fig_5_1",
-        widened(
-            Figure::single(
-                modal_caption(
-                    "Example of time evolution of mean and variance bounds",
-                    &format!("u, mode {mode} of the GenMAV expansion, mean ± 3σ"),
-                ),
-                fig_5_1,
-            )
-            .with_footnote(note.clone()),
-        ),
+    out.figure(FIG_5_1, fig_5_1(study, mode, u)?);
+    let runs = monte_carlo_runs(study, mode, &study.channels[u], p)?;
+    let (_, bounds) = study.long.window(mode, u, 60.0)?;
+    let outside = count_outside(&runs, bounds);
+    out.figure(FIG_5_2, fig_5_2(study, mode, u, &runs, outside.0)?);
+    out.table(
+        MONTE_CARLO_RUNS,
+        monte_carlo_runs_table(mode, runs.len(), outside, p, &study.note),
     );
+    out.figure(FIG_5_3, fig_5_3(study, mode, u)?);
+    out.figure(FIG_5_4, fig_5_4(study, p.fig_5_4_mode, q)?);
+    out.figure(FIG_5_5, fig_5_5(study, &p.fig_5_5_modes, q)?);
+    out.figure(FIG_5_6, fig_5_6(study, &p.fig_5_6_modes, theta)?);
+    Ok(())
+}
 
-    let runs = monte_carlo_runs(
-        expansion,
-        clusters,
-        mode,
-        &long_grid_of(long)?,
-        &channels[u],
-        p,
-    )?;
-    let (outside, peak_fraction, sample_fraction) = count_outside(&runs, m);
-    let mut fig_5_2 = Panel::new(format!("Mode {mode}"), "Time (s)", "U (m/s)")
-        .x_range(0.0, 60.0)
-        .legend(Legend::LowerRight);
+/// The single-mode panel of Figs 5-1…5-4 over 0…`window_s`.
+fn mode_panel(mode: usize, y_label: &str, window_s: f64, legend: Legend) -> Panel {
+    Panel::new(format!("Mode {mode}"), "Time (s)", y_label)
+        .x_range(0.0, window_s)
+        .legend(legend)
+}
+
+/// Mean and the mean ± 3σ bounds of Figs 5-1, 5-2 and 5-4.
+fn variance_bounds(t: &[f64], m: &[StateMoments]) -> Vec<Series> {
+    bounds_series("Mean", "Variance Bounds (mean ± 3σ)", t, m, 0)
+}
+
+/// Fig 5-1: u under one mode, mean ± 3σ over 0–60 s.
+fn fig_5_1(study: &ModalStudy, mode: usize, u: usize) -> anyhow::Result<Figure> {
+    let (t, m) = study.long.window(mode, u, 60.0)?;
+    let mut panel = mode_panel(mode, "U (m/s)", 60.0, Legend::LowerRight);
+    panel.series.extend(variance_bounds(t, m));
+    Ok(modal_figure(
+        "Example of time evolution of mean and variance bounds",
+        &format!("u, mode {mode} of the GenMAV expansion, mean ± 3σ"),
+        panel,
+        &study.note,
+    ))
+}
+
+/// Fig 5-2: Fig 5-1 over the Monte Carlo `runs`.
+fn fig_5_2(
+    study: &ModalStudy,
+    mode: usize,
+    u: usize,
+    runs: &[Vec<f64>],
+    outside: usize,
+) -> anyhow::Result<Figure> {
+    let (t, m) = study.long.window(mode, u, 60.0)?;
+    let mut panel = mode_panel(mode, "U (m/s)", 60.0, Legend::LowerRight);
     let mut xs = Vec::new();
     let mut ys = Vec::new();
-    for run in &runs {
+    for run in runs {
         xs.extend_from_slice(t);
         xs.push(f64::NAN);
         ys.extend_from_slice(&run[..t.len()]);
         ys.push(f64::NAN);
     }
-    fig_5_2.push(Series::line("MC Runs", &xs, &ys).color(7));
-    for s in bounds {
-        fig_5_2.push(s);
-    }
-    out.figure(
-        "fig_5_2",
-        widened(
-            Figure::single(
-                modal_caption(
-                    "Comparison of mean and variance bounds to Monte Carlo runs",
-                    &format!(
-                        "u, mode {mode}; {} frozen-model runs, {outside} leave the bounds",
-                        runs.len()
-                    ),
-                ),
-                fig_5_2,
-            )
-            .with_footnote(note.clone()),
+    panel.push(Series::line("MC Runs", &xs, &ys).color(7));
+    panel.series.extend(variance_bounds(t, m));
+    Ok(modal_figure(
+        "Comparison of mean and variance bounds to Monte Carlo runs",
+        &format!(
+            "u, mode {mode}; {} frozen-model runs, {outside} leave the bounds",
+            runs.len()
         ),
-    );
-    let mut runs_table = Table::new(
-        "Monte Carlo runs of Fig 5-2 outside the mean ± 3σ bounds",
-        &[
-            "mode",
-            "runs",
-            "runs_outside_bounds",
-            "max_fraction_outside_at_one_time",
-            "fraction_of_samples_outside",
-            "seed",
-        ],
-    )
-    .with_precision("max_fraction_outside_at_one_time", Precision::Significant(3))
-    .with_precision("fraction_of_samples_outside", Precision::Significant(3))
-    .note(format!(
-        "u over 0–{} s every {} s. A run counts as outside if it leaves mean ± 3σ at any output \
-         time; samples: all (run, output time) pairs (0.27 % for a Gaussian state). Under one \
-         expanded mode the PC solution is a fixed random shape times one deterministic \
-         oscillation, so its σ vanishes at every zero crossing of the mean while the exact \
-         frozen solutions, each at its own frequency, do not. Each run: one germ sample ξ (seeded ChaCha8, one stream per run), the model frozen \
-         at Ĩ = c + s·ξ, initial state Σ_k v_k φ_k(ξ) from the mode's coefficients, exact \
-         propagation.",
-        p.phugoid_horizon_s, p.phugoid_dt_s
+        panel,
+        &study.note,
     ))
-    .note(VARIANCE_NOTE)
-    .note(note.clone());
-    runs_table.push(vec![
-        mode.into(),
-        runs.len().into(),
-        outside.into(),
-        peak_fraction.into(),
-        sample_fraction.into(),
-        (p.fig_5_2_seed as f64).into(),
-    ]);
-    out.table("ch5_monte_carlo_runs", runs_table);
+}
 
-    let (t40, m40) = long.window(mode, u, 40.0)?;
-    let mut fig_5_3 = Panel::new(format!("Mode {mode}"), "Time (s)", "U (m/s)")
-        .x_range(0.0, 40.0)
-        .legend(Legend::LowerRight);
+/// The Fig 5-2 count of [`count_outside`] for `runs` runs under `mode`.
+fn monte_carlo_runs_table(
+    mode: usize,
+    runs: usize,
+    (outside, peak_fraction, sample_fraction): (usize, f64, f64),
+    p: &PcSimulateParams,
+    note: &str,
+) -> Table {
+    let row = MonteCarloRunsRow {
+        mode,
+        runs,
+        runs_outside_bounds: outside,
+        max_fraction_outside_at_one_time: peak_fraction,
+        fraction_of_samples_outside: sample_fraction,
+        seed: p.fig_5_2_seed,
+    };
+    MONTE_CARLO_RUNS
+        .table(
+            "Monte Carlo runs of Fig 5-2 outside the mean ± 3σ bounds",
+            &[row],
+        )
+        .with_precision("max_fraction_outside_at_one_time", Precision::Significant(3))
+        .with_precision("fraction_of_samples_outside", Precision::Significant(3))
+        .note(format!(
+            "u over 0–{} s every {} s. A run counts as outside if it leaves mean ± 3σ at any output \
+             time; samples: all (run, output time) pairs (0.27 % for a Gaussian state). Under one \
+             expanded mode the PC solution is a fixed random shape times one deterministic \
+             oscillation, so its σ vanishes at every zero crossing of the mean while the exact \
+             frozen solutions, each at its own frequency, do not. Each run: one germ sample ξ (seeded ChaCha8, one stream per run), the model frozen \
+             at Ĩ = c + s·ξ, initial state Σ_k v_k φ_k(ξ) from the mode's coefficients, exact \
+             propagation.",
+            p.phugoid_horizon_s, p.phugoid_dt_s
+        ))
+        .note(VARIANCE_NOTE)
+        .note(note)
+}
+
+/// Fig 5-3: mean, σ and skewness of u under one mode over 0–40 s.
+fn fig_5_3(study: &ModalStudy, mode: usize, u: usize) -> anyhow::Result<Figure> {
+    let (t40, m40) = study.long.window(mode, u, 40.0)?;
+    let mut panel = mode_panel(mode, "U (m/s)", 40.0, Legend::LowerRight);
     let pick = |f: &dyn Fn(&StateMoments) -> f64| m40.iter().map(f).collect::<Vec<f64>>();
-    fig_5_3.push(Series::line("Mean (m/s)", t40, &pick(&|s| s.mean)).color(0));
-    fig_5_3.push(Series::line("σ (m/s)", t40, &pick(&|s| s.std_dev)).color(1));
-    fig_5_3.push(
+    panel.push(Series::line("Mean (m/s)", t40, &pick(&|s| s.mean)).color(0));
+    panel.push(Series::line("σ (m/s)", t40, &pick(&|s| s.std_dev)).color(1));
+    panel.push(
         Series::line(
             "Skewness (–)",
             t40,
@@ -520,122 +617,88 @@ fn chapter_5_figures(
         )
         .color(2),
     );
-    out.figure(
-        "fig_5_3",
-        widened(
-            Figure::single(
-                modal_caption(
-                    "Mean, variance, and skewness of state under one mode of expanded system",
-                    &format!("u, mode {mode}; spread drawn as σ"),
-                ),
-                fig_5_3,
-            )
-            .with_footnote(note.clone()),
-        ),
-    );
+    Ok(modal_figure(
+        "Mean, variance, and skewness of state under one mode of expanded system",
+        &format!("u, mode {mode}; spread drawn as σ"),
+        panel,
+        &study.note,
+    ))
+}
 
-    let mode4 = p.fig_5_4_mode;
-    let (t14, m14) = short.window(mode4, q, 1.4)?;
-    let mut fig_5_4 = Panel::new(format!("Mode {mode4}"), "Time (s)", "Q (deg/s)")
-        .x_range(0.0, 1.4)
-        .legend(Legend::UpperRight);
-    for s in bounds_series("Mean", "Variance Bounds (mean ± 3σ)", t14, m14, 0) {
-        fig_5_4.push(s);
-    }
-    out.figure(
-        "fig_5_4",
-        widened(
-            Figure::single(
-                modal_caption(
-                    "Example of initial uncertainty in expanded system modal analysis",
-                    &format!("q, mode {mode4}, mean ± 3σ"),
-                ),
-                fig_5_4,
-            )
-            .with_footnote(note.clone()),
-        ),
-    );
+/// Fig 5-4: q under a short-period mode, mean ± 3σ over 0–1.4 s.
+fn fig_5_4(study: &ModalStudy, mode: usize, q: usize) -> anyhow::Result<Figure> {
+    let (t14, m14) = study.short.window(mode, q, 1.4)?;
+    let mut panel = mode_panel(mode, "Q (deg/s)", 1.4, Legend::UpperRight);
+    panel.series.extend(variance_bounds(t14, m14));
+    Ok(modal_figure(
+        "Example of initial uncertainty in expanded system modal analysis",
+        &format!("q, mode {mode}, mean ± 3σ"),
+        panel,
+        &study.note,
+    ))
+}
 
-    let mut fig_5_5 = Panel::new("q bounds", "Time (s)", "Q Variance Bounds (deg/s)")
+/// Fig 5-5: the q bounds of two phugoid modes over 0–40 s.
+fn fig_5_5(study: &ModalStudy, modes: &[usize], q: usize) -> anyhow::Result<Figure> {
+    let mut panel = Panel::new("q bounds", "Time (s)", "Q Variance Bounds (deg/s)")
         .x_range(0.0, 40.0)
         .legend(Legend::UpperRight);
-    for (k, &n) in p.fig_5_5_modes.iter().enumerate() {
-        let (t, m) = long.window(n, q, 40.0)?;
+    for (k, &n) in modes.iter().enumerate() {
+        let (t, m) = study.long.window(n, q, 40.0)?;
         let [_, upper, lower] = bounds_series("", "", t, m, k)
             .try_into()
             .map_err(|_| anyhow::anyhow!("bounds series: expected mean, upper and lower"))?;
-        fig_5_5.push(Series {
+        panel.push(Series {
             label: format!("Mode {n}"),
             ..upper
         });
-        fig_5_5.push(lower);
+        panel.push(lower);
     }
-    out.figure(
-        "fig_5_5",
-        widened(
-            Figure::single(
-                modal_caption(
-                    "Example of variation in state uncertainty between modes of expanded system",
-                    &format!("q, mean ± 3σ, modes {:?}", p.fig_5_5_modes),
-                ),
-                fig_5_5,
-            )
-            .with_footnote(note.clone()),
-        ),
-    );
+    Ok(modal_figure(
+        "Example of variation in state uncertainty between modes of expanded system",
+        &format!("q, mean ± 3σ, modes {modes:?}"),
+        panel,
+        &study.note,
+    ))
+}
 
-    let mut fig_5_6 = Panel::new("θ", "Time (s)", "Theta (deg)")
+/// Fig 5-6: θ mean and σ under two short-period modes over 0–1.4 s.
+fn fig_5_6(study: &ModalStudy, modes: &[usize], theta: usize) -> anyhow::Result<Figure> {
+    let mut panel = Panel::new("θ", "Time (s)", "Theta (deg)")
         .x_range(0.0, 1.4)
         .legend(Legend::UpperRight);
-    for (k, &n) in p.fig_5_6_modes.iter().enumerate() {
-        let (t, m) = short.window(n, theta, 1.4)?;
+    for (k, &n) in modes.iter().enumerate() {
+        let (t, m) = study.short.window(n, theta, 1.4)?;
         let mean: Vec<f64> = m.iter().map(|s| s.mean).collect();
         let sd: Vec<f64> = m.iter().map(|s| s.std_dev).collect();
-        fig_5_6.push(Series::line(format!("Mode {n} − Mean"), t, &mean).color(k));
-        fig_5_6.push(
+        panel.push(Series::line(format!("Mode {n} − Mean"), t, &mean).color(k));
+        panel.push(
             Series::line(format!("Mode {n} − σ"), t, &sd)
                 .color(k)
                 .dashed(),
         );
     }
-    out.figure(
-        "fig_5_6",
-        widened(
-            Figure::single(
-                modal_caption(
-                    "Example of variation of means and variances between modes of expanded system",
-                    &format!("θ, modes {:?}; spread drawn as σ", p.fig_5_6_modes),
-                ),
-                fig_5_6,
-            )
-            .with_footnote(note),
-        ),
-    );
-    Ok(())
-}
-
-fn long_grid_of(responses: &ModalResponses) -> anyhow::Result<TimeGrid> {
-    let t = &responses.times_s;
-    anyhow::ensure!(
-        t.len() >= 2,
-        "modal responses need at least two output times"
-    );
-    Ok(TimeGrid::new(t[1] - t[0], t.len() - 1)?)
+    Ok(modal_figure(
+        "Example of variation of means and variances between modes of expanded system",
+        &format!("θ, modes {modes:?}; spread drawn as σ"),
+        panel,
+        &study.note,
+    ))
 }
 
 /// Fig 5-2: u of `runs` frozen-parameter simulations from the modal
-/// initial state evaluated at sampled germ values.
+/// initial state evaluated at sampled germ values, on the phugoid window.
 fn monte_carlo_runs(
-    expansion: &PcExpansion,
-    clusters: &ModalClusters,
+    study: &ModalStudy,
     mode: usize,
-    grid: &TimeGrid,
     u: &Channel,
     p: &PcSimulateParams,
 ) -> anyhow::Result<Vec<Vec<f64>>> {
+    let expansion = study.expansion;
+    let grid = &study.long.grid;
     let system = &expansion.standard.system;
     let (n, terms) = (system.n_physical_states(), system.n_terms());
-    let coefficients = clusters.mode(mode)?.initial_state();
+    let coefficients = study.clusters.mode(mode)?.initial_state();
     let family = expansion.settings.family;
     sample_germ(family, p.fig_5_2_runs, p.fig_5_2_seed)?
         .into_iter()
@@ -689,6 +752,13 @@ const FIG_6_19_Y: [[f64; 2]; 4] = [[-2.0, 3.0], [-2.0, 5.0], [-40.0, 30.0], [-5.
 /// Points per curve drawn in the example figures.
 const FIGURE_POINTS: usize = 2000;
 
+/// The Eq 6-41 example in one convention: the moments of u, α, q, θ at
+/// every time.
+struct ExampleRun<'a> {
+    conv: &'a ConventionExpansion,
+    moments: [Vec<StateMoments>; 4],
+}
+
 /// The Eq 6-41 example: Figs 6-18, 6-19 and their tables.
 fn example(
     out: &mut Outputs,
@@ -699,121 +769,166 @@ fn example(
     let note = expansion.provenance();
     let x0 = longitudinal_initial_state(&expansion.model, &p.initial_state)?;
     let grid = TimeGrid::to_horizon(p.example_dt_s, p.example_horizon_s)?;
+    let runs = expansion
+        .conventions()
+        .map(|conv| {
+            let (trajectory, _) = deterministic_start_moments(&conv.system, &x0, &grid)?;
+            let moments = channel_moments(&conv.system, &trajectory, channels)?
+                .try_into()
+                .map_err(|_| anyhow::anyhow!("expected the channels u, α, q, θ"))?;
+            Ok(ExampleRun { conv, moments })
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    out.table(
+        EXAMPLE_SIMULATION,
+        example_table(&runs, &grid, p, expansion.u0_m_s, &note)?,
+    );
     let times = grid.times_s();
-    let mut runs: Vec<(&ConventionExpansion, Vec<Vec<StateMoments>>)> = Vec::new();
-    for conv in expansion.conventions() {
-        let (trajectory, _) = deterministic_start_moments(&conv.system, &x0, &grid)?;
-        runs.push((conv, channel_moments(&conv.system, &trajectory, channels)?));
+    out.table(EXAMPLE_ENVELOPES, envelope_table(&runs, &times, p, &note));
+    for (id, window, published) in [
+        (FIG_6_18, p.example_horizon_s, FIG_6_18_Y),
+        (FIG_6_19, p.example_window_s, FIG_6_19_Y),
+    ] {
+        out.figure(
+            id,
+            example_figure(&runs, &times, channels, window, published, &note),
+        );
     }
+    Ok(())
+}
 
-    let mut table = Table::new(
-        "Eq 6-41 example simulation: mean and 3σ of u, α, q, θ",
-        &[
-            "convention",
-            "time_s",
-            "u_mean_m_s",
-            "u_three_sigma_m_s",
-            "alpha_mean_deg",
-            "alpha_three_sigma_deg",
-            "q_mean_deg_s",
-            "q_three_sigma_deg_s",
-            "theta_mean_deg",
-            "theta_three_sigma_deg",
-        ],
-    )
-    .with_all_precision(Precision::Significant(4))
-    .with_precision("convention", Precision::Plain)
-    .with_precision("time_s", Precision::Plain);
-    for (conv, moments) in &runs {
+/// Mean and 3σ of u, α, q, θ at the listed times, both conventions.
+fn example_table(
+    runs: &[ExampleRun],
+    grid: &TimeGrid,
+    p: &PcSimulateParams,
+    u0_m_s: f64,
+    note: &str,
+) -> anyhow::Result<Table> {
+    let mut rows = Vec::new();
+    for run in runs {
         for &t in &p.example_times_s {
             let k = grid.index_of(t).with_context(|| {
                 format!(
                     "example_times_s: {t} s is not a multiple of example_dt_s within the horizon"
                 )
             })?;
-            let mut row: Vec<Cell> = vec![conv.convention.id().into(), t.into()];
-            for m in moments {
-                row.push(m[k].mean.into());
-                row.push((3.0 * m[k].std_dev).into());
-            }
-            table.push(row);
+            let [u, alpha, q, theta] = run.moments.each_ref().map(|m| m[k]);
+            rows.push(ExampleRow {
+                convention: run.conv.convention.id().to_owned(),
+                time_s: t,
+                u_mean_m_s: u.mean,
+                u_three_sigma_m_s: 3.0 * u.std_dev,
+                alpha_mean_deg: alpha.mean,
+                alpha_three_sigma_deg: 3.0 * alpha.std_dev,
+                q_mean_deg_s: q.mean,
+                q_three_sigma_deg_s: 3.0 * q.std_dev,
+                theta_mean_deg: theta.mean,
+                theta_three_sigma_deg: 3.0 * theta.std_dev,
+            });
         }
     }
-    let labels: Vec<String> = runs.iter().map(|(c, _)| c.label.clone()).collect();
-    let mut table = table
+    let table = EXAMPLE_SIMULATION
+        .table(
+            "Eq 6-41 example simulation: mean and 3σ of u, α, q, θ",
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(4))
+        .with_precision("convention", Precision::Plain)
+        .with_precision("time_s", Precision::Plain)
         .note(format!(
             "Initial state Eq 6-41 (u, w, q, θ) = {:?} (m/s, m/s, rad/s, rad), known exactly; \
              α = w/U0 with U0 = {} m/s; angles in degrees.",
-            p.initial_state, expansion.u0_m_s
+            p.initial_state, u0_m_s
         ))
         .note(VARIANCE_NOTE);
-    for l in &labels {
-        table = table.note(format!("Expansion: {l}."));
-    }
-    out.table("ch6_example_simulation", table.note(note.clone()));
+    Ok(runs
+        .iter()
+        .fold(table, |t, run| {
+            t.note(format!("Expansion: {}.", run.conv.label))
+        })
+        .note(note))
+}
 
-    let mut envelopes = Table::new(
-        "Eq 6-41 example: envelope (min of mean − 3σ, max of mean + 3σ) per window",
-        &[
-            "convention",
-            "window_s",
-            "u_min_m_s",
-            "u_max_m_s",
-            "alpha_min_deg",
-            "alpha_max_deg",
-            "q_min_deg_s",
-            "q_max_deg_s",
-            "theta_min_deg",
-            "theta_max_deg",
-        ],
-    )
-    .with_all_precision(Precision::Significant(4))
-    .with_precision("convention", Precision::Plain)
-    .with_precision("window_s", Precision::Plain);
+/// Number of output times in the window 0…`window_s`.
+fn in_window(times: &[f64], window_s: f64) -> usize {
+    times.iter().take_while(|&&t| t <= window_s + 1e-9).count()
+}
+
+/// The extremes (min of mean − 3σ, max of mean + 3σ) of one channel.
+fn envelope(moments: &[StateMoments]) -> (f64, f64) {
+    let lo = moments
+        .iter()
+        .map(|s| s.mean - 3.0 * s.std_dev)
+        .fold(f64::INFINITY, f64::min);
+    let hi = moments
+        .iter()
+        .map(|s| s.mean + 3.0 * s.std_dev)
+        .fold(f64::NEG_INFINITY, f64::max);
+    (lo, hi)
+}
+
+/// The envelopes of u, α, q, θ over the long window and the first seconds,
+/// both conventions.
+fn envelope_table(runs: &[ExampleRun], times: &[f64], p: &PcSimulateParams, note: &str) -> Table {
+    let mut rows = Vec::new();
     for window in [p.example_horizon_s, p.example_window_s] {
-        let n = times.iter().take_while(|&&t| t <= window + 1e-9).count();
-        for (conv, moments) in &runs {
-            let mut row: Vec<Cell> = vec![conv.convention.id().into(), window.into()];
-            for m in moments {
-                let lo = m[..n]
-                    .iter()
-                    .map(|s| s.mean - 3.0 * s.std_dev)
-                    .fold(f64::INFINITY, f64::min);
-                let hi = m[..n]
-                    .iter()
-                    .map(|s| s.mean + 3.0 * s.std_dev)
-                    .fold(f64::NEG_INFINITY, f64::max);
-                row.push(lo.into());
-                row.push(hi.into());
-            }
-            envelopes.push(row);
+        let n = in_window(times, window);
+        for run in runs {
+            let [u, alpha, q, theta] = run.moments.each_ref().map(|m| envelope(&m[..n]));
+            rows.push(EnvelopeRow {
+                convention: run.conv.convention.id().to_owned(),
+                window_s: window,
+                u_min_m_s: u.0,
+                u_max_m_s: u.1,
+                alpha_min_deg: alpha.0,
+                alpha_max_deg: alpha.1,
+                q_min_deg_s: q.0,
+                q_max_deg_s: q.1,
+                theta_min_deg: theta.0,
+                theta_max_deg: theta.1,
+            });
         }
     }
-    out.table(
-        "ch6_example_envelopes",
-        envelopes
-            .note(format!(
-                "Extremes over the output times every {} s of each window starting at 0 s.",
-                p.example_dt_s
-            ))
-            .note(VARIANCE_NOTE)
-            .note(note.clone()),
-    );
+    EXAMPLE_ENVELOPES
+        .table(
+            "Eq 6-41 example: envelope (min of mean − 3σ, max of mean + 3σ) per window",
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(4))
+        .with_precision("convention", Precision::Plain)
+        .with_precision("window_s", Precision::Plain)
+        .note(format!(
+            "Extremes over the output times every {} s of each window starting at 0 s.",
+            p.example_dt_s
+        ))
+        .note(VARIANCE_NOTE)
+        .note(note)
+}
 
-    for (id, window, published) in [
-        ("fig_6_18", p.example_horizon_s, FIG_6_18_Y),
-        ("fig_6_19", p.example_window_s, FIG_6_19_Y),
-    ] {
-        let n = times.iter().take_while(|&&t| t <= window + 1e-9).count();
-        let stride = n.div_ceil(FIGURE_POINTS).max(1);
-        let picked: Vec<usize> = (0..n).step_by(stride).collect();
-        let t: Vec<f64> = picked.iter().map(|&k| times[k]).collect();
-        let mut panels = Vec::new();
-        for (i, c) in channels.iter().enumerate() {
+/// Figs 6-18 / 6-19: mean and bounds of u, α, q, θ over 0…`window` s in
+/// both conventions, on the dissertation's axes `published` (widened where a
+/// curve leaves them).
+fn example_figure(
+    runs: &[ExampleRun],
+    times: &[f64],
+    channels: &[Channel],
+    window: f64,
+    published: [[f64; 2]; 4],
+    note: &str,
+) -> Figure {
+    let n = in_window(times, window);
+    let stride = n.div_ceil(FIGURE_POINTS).max(1);
+    let picked: Vec<usize> = (0..n).step_by(stride).collect();
+    let t: Vec<f64> = picked.iter().map(|&k| times[k]).collect();
+    let panels = channels
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
             let mut series = Vec::new();
-            for (k, (conv, moments)) in runs.iter().enumerate() {
-                let m: Vec<StateMoments> = picked.iter().map(|&j| moments[i][j]).collect();
-                let name = conv.convention.short_label();
+            for (k, run) in runs.iter().enumerate() {
+                let m: Vec<StateMoments> = picked.iter().map(|&j| run.moments[i][j]).collect();
+                let name = run.conv.convention.short_label();
                 series.extend(bounds_series(
                     &format!("{name}: mean"),
                     &format!("{name}: mean ± 3σ"),
@@ -823,33 +938,71 @@ fn example(
                 ));
             }
             let y = covering_range(published[i], &series, Coordinate::Y);
-            let mut panel = Panel::new(c.label, "Time (s)", c.label)
-                .x_range(0.0, window)
-                .y_range(y[0], y[1])
-                .legend(if i == 0 {
-                    Legend::UpperRight
-                } else {
-                    Legend::Hidden
-                });
-            for s in series {
-                panel.push(s);
-            }
-            panels.push(panel);
-        }
-        out.figure(
-            id,
-            Figure::grid(
-                format!(
-                    "Mean and variance bounds of all states for example simulation (Eq 6-41, \
-                     0–{window} s; {SIGMA_SHORT}; the dissertation's axes, widened where a curve \
-                     leaves them)"
-                ),
-                2,
-                panels,
-            )
-            .with_footnote(note.clone()),
-        );
-    }
+            let mut panel = channel_panel(i, c, window).y_range(y[0], y[1]);
+            panel.series.extend(series);
+            panel
+        })
+        .collect();
+    Figure::grid(
+        format!(
+            "Mean and variance bounds of all states for example simulation (Eq 6-41, \
+             0–{window} s; {SIGMA_SHORT}; the dissertation's axes, widened where a curve \
+             leaves them)"
+        ),
+        2,
+        panels,
+    )
+    .with_footnote(note)
+}
+
+/// Sec 6.5.7: the standard expansion with the wider intensity distribution —
+/// its eigenvalues beside the σ = 1 % ones (Fig 6-20), its stable phugoid
+/// modes (Fig 6-21) and its mode list.
+fn wide_distribution(
+    out: &mut Outputs,
+    p: &PcSimulateParams,
+    study: &ModalStudy,
+) -> anyhow::Result<()> {
+    let expansion = study.expansion;
+    let wide = expansion.settings.expansion(
+        &expansion.model.model,
+        Convention::Standard,
+        p.wide_intensity_std_pct,
+        expansion.settings.order,
+        expansion.settings.normalization,
+    )?;
+    let wide_clusters = longitudinal_clusters(&expansion.model, &wide.system)?;
+    out.figure(
+        FIG_6_20,
+        wide_eigenvalue_figure(
+            &expansion.standard,
+            &study.clusters,
+            &wide,
+            &wide_clusters,
+            &study.note,
+        ),
+    );
+    let wide_long = ModalResponses::new(&wide, &wide_clusters, study.long.grid, study.channels)?;
+    out.figure(
+        FIG_6_21,
+        stable_phugoid_figure(
+            &wide,
+            &wide_clusters,
+            &wide_long,
+            study.channels,
+            &study.note,
+        )?,
+    );
+    out.table(
+        WIDE_DISTRIBUTION_MODES,
+        modes_table(
+            WIDE_DISTRIBUTION_MODES,
+            expansion,
+            &wide,
+            &wide_clusters,
+            &expansion_notes(expansion, &wide),
+        ),
+    );
     Ok(())
 }
 
@@ -865,36 +1018,34 @@ fn wide_eigenvalue_figure(
     wide_clusters: &ModalClusters,
     note: &str,
 ) -> Figure {
-    let mut panels = Vec::new();
-    for (c, name) in CLUSTER_NAMES.iter().enumerate() {
-        let mut series = Vec::new();
-        for (k, (conv, cl)) in [(standard, clusters), (wide, wide_clusters)]
-            .into_iter()
-            .enumerate()
-        {
-            series.push(cluster_eigenvalue_markers(
-                cl,
-                c,
-                format!("Std Dev = {}", conv.intensity_std_pct),
-                k,
-            ));
-        }
-        let (px, py) = FIG_6_20_AXES[c];
-        let x = covering_range(px, &series, Coordinate::X);
-        let y = covering_range(py, &series, Coordinate::Y);
-        let mut panel = Panel::new(name.replace('_', " "), "Real Axis", "Imaginary Axis")
-            .x_range(x[0], x[1])
-            .y_range(y[0], y[1])
-            .legend(if c == 0 {
-                Legend::LowerRight
-            } else {
-                Legend::UpperRight
-            });
-        for s in series {
-            panel.push(s);
-        }
-        panels.push(panel);
-    }
+    let panels = CLUSTER_NAMES
+        .iter()
+        .enumerate()
+        .map(|(c, name)| {
+            let series = [(standard, clusters), (wide, wide_clusters)]
+                .into_iter()
+                .enumerate()
+                .map(|(k, (conv, cl))| {
+                    cluster_eigenvalue_markers(
+                        cl,
+                        c,
+                        format!("Std Dev = {}", conv.intensity_std_pct),
+                        k,
+                    )
+                })
+                .collect();
+            eigenvalue_panel(
+                name.replace('_', " "),
+                FIG_6_20_AXES[c],
+                if c == 0 {
+                    Legend::LowerRight
+                } else {
+                    Legend::UpperRight
+                },
+                series,
+            )
+        })
+        .collect();
     Figure::grid(
         format!(
             "Eigenvalues of expanded system using two distributions of turbulence intensity \
