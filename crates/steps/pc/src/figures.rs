@@ -135,6 +135,13 @@ pub fn eigenvalue_panel(
     panel
 }
 
+/// `v` with non-positive entries replaced by NaN (gaps on a log axis).
+pub fn positive(v: &[f64]) -> Vec<f64> {
+    v.iter()
+        .map(|&x| if x > 0.0 { x } else { f64::NAN })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -7,18 +7,20 @@
 //! parametric solution, and the coefficient energy per order.
 
 use crate::expansion::{
-    expansion_input, Convention, PcExpansion, EQ_6_41_INITIAL_STATE, VARIANCE_NOTE,
+    expansion_input, expansion_inputs, Convention, PcExpansion, EQ_6_41_INITIAL_STATE,
+    VARIANCE_NOTE,
 };
-use crate::figures::{covering_range, widened, Coordinate};
+use crate::figures::{covering_range, positive, widened, Coordinate};
 use crate::reference::{ExactReference, StandardRun};
 use anyhow::Context;
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_engine::{FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId};
 use mavpc_numerics::polychaos::convergence::{
     energy_per_order, modal_order_profile, ModalOrderProfile, MomentErrors,
 };
 use mavpc_numerics::polychaos::Normalization;
 use mavpc_render::figures::{Figure, Legend, Marker, Panel, Series, SeriesKind};
 use mavpc_render::tables::{Cell, Precision, Table};
+use serde::{Deserialize, Serialize};
 
 mavpc_engine::step_params! {
     /// Parameters of `pc_convergence`.
@@ -49,6 +51,30 @@ mavpc_engine::step_params! {
 /// The order-study step.
 pub struct PcConvergence;
 
+/// Fig 6-11: the modal order profile of the 9th-order expansion.
+pub const FIG_6_11: FigureId = FigureId::new("fig_6_11");
+/// Fig 6-12: the modal order profile of the 5th-order expansion.
+pub const FIG_6_12: FigureId = FigureId::new("fig_6_12");
+/// The Fig 6-11/6-12 quantity per order: a column pair per expansion order,
+/// convention and normalization.
+pub const MODAL_ORDER_PROFILE: TableId = TableId::new("ch6_pc_modal_order_profile");
+/// Mean and σ errors per order; the [`ExpansionSize`] columns, then errors
+/// against the quadrature and against the order-`reference_order` PC (named
+/// after it).
+pub const CONVERGENCE: TableId = TableId::new("ch6_pc_convergence");
+/// The share of the variance in each polynomial order: a column per state.
+pub const COEFFICIENT_ENERGY: TableId = TableId::new("ch6_pc_coefficient_energy");
+/// Moment errors against the order and the variance share per order.
+pub const CONVERGENCE_ERRORS: FigureId = FigureId::new("ch6_pc_convergence_errors");
+
+/// The leading columns of [`CONVERGENCE`]: a tested order and the size of
+/// its expanded system.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExpansionSize {
+    pub order: usize,
+    pub expanded_states: usize,
+}
+
 impl Step for PcConvergence {
     type Params = PcConvergenceParams;
     const KIND: &'static str = "pc_convergence";
@@ -57,38 +83,26 @@ impl Step for PcConvergence {
         "PC order study (Sec 6.5.1): Figs 6-11/6-12 with stated normalization, moment errors and coefficient energy per order";
 
     fn inputs() -> Vec<InputSpec> {
-        vec![InputSpec::artifact(
-            "expansion",
-            "the `expansion` artifact of pc_expand",
-        )]
+        expansion_inputs()
     }
 
     fn outputs(_: &PcConvergenceParams) -> Vec<OutputSpec> {
         vec![
-            OutputSpec::figure(
-                "fig_6_11",
+            FIG_6_11.output(
                 "average relative magnitude of modal components per order, 9th-order expansion",
             ),
-            OutputSpec::figure(
-                "fig_6_12",
+            FIG_6_12.output(
                 "average relative magnitude of modal components per order, 5th-order expansion",
             ),
-            OutputSpec::table(
-                "ch6_pc_modal_order_profile",
-                "the Fig 6-11/6-12 quantity for both conventions and normalizations",
-            ),
-            OutputSpec::table(
-                "ch6_pc_convergence",
+            MODAL_ORDER_PROFILE
+                .output("the Fig 6-11/6-12 quantity for both conventions and normalizations"),
+            CONVERGENCE.output(
                 "mean and σ errors per order against the quadrature and high-order references",
             ),
-            OutputSpec::table(
-                "ch6_pc_coefficient_energy",
-                "share of the variance carried by each polynomial order, per state",
-            ),
-            OutputSpec::figure(
-                "ch6_pc_convergence_errors",
-                "moment errors against order and coefficient energy per order",
-            ),
+            COEFFICIENT_ENERGY
+                .output("share of the variance carried by each polynomial order, per state"),
+            CONVERGENCE_ERRORS
+                .output("moment errors against order and coefficient energy per order"),
         ]
     }
 
@@ -104,23 +118,17 @@ impl Step for PcConvergence {
 
         let profiles = modal_profiles(&expansion, &[p.analysis_order, p.convergence_order])?;
         for (id, order, published_y) in [
-            ("fig_6_11", p.convergence_order, 0.35),
-            ("fig_6_12", p.analysis_order, 0.4),
+            (FIG_6_11, p.convergence_order, 0.35),
+            (FIG_6_12, p.analysis_order, 0.4),
         ] {
             out.figure(id, profile_figure(&profiles, order, published_y, &note));
         }
-        out.table(
-            "ch6_pc_modal_order_profile",
-            profile_table(&profiles, &note),
-        );
+        out.table(MODAL_ORDER_PROFILE, profile_table(&profiles, &note));
 
         let study = moment_study(&expansion, p, ctx)?;
-        out.table("ch6_pc_convergence", convergence_table(&study, p, &note));
-        out.table("ch6_pc_coefficient_energy", energy_table(&study, &note));
-        out.figure(
-            "ch6_pc_convergence_errors",
-            convergence_figure(&study, p, &note),
-        );
+        out.table(CONVERGENCE, convergence_table(&study, p, &note));
+        out.table(COEFFICIENT_ENERGY, energy_table(&study, &note));
+        out.figure(CONVERGENCE_ERRORS, convergence_figure(&study, p, &note));
         Ok(out)
     }
 }
@@ -252,6 +260,7 @@ fn profile_table(profiles: &[Profile], note: &str) -> Table {
         columns.push(format!("{stem}_mean_energy"));
     }
     let column_refs: Vec<&str> = columns.iter().map(String::as_str).collect();
+    // A column pair per computed profile: the columns depend on the parameters.
     let mut t = Table::new(
         "Average relative magnitude (and energy share) of modal components per polynomial order",
         &column_refs,
@@ -369,6 +378,7 @@ fn convergence_table(study: &MomentStudy, p: &PcConvergenceParams, note: &str) -
     let r = study.reference_order;
     let vs_high_mean = format!("max_mean_error_over_peak_std_vs_pc{r}");
     let vs_high_std = format!("max_std_error_over_peak_std_vs_pc{r}");
+    // The last two columns are named after the reference order, a parameter.
     let mut t = Table::new(
         format!(
             "Convergence of the mean and σ of the states with the expansion order (standard \
@@ -427,6 +437,7 @@ fn energy_table(study: &MomentStudy, note: &str) -> Table {
             .map(|s| format!("{s}_variance_share")),
     );
     let column_refs: Vec<&str> = columns.iter().map(String::as_str).collect();
+    // A column per state of the model: the columns depend on the data.
     let mut t = Table::new(
         format!(
             "Share of the time-integrated variance carried by each polynomial order (order-{} \
@@ -450,18 +461,27 @@ fn energy_table(study: &MomentStudy, note: &str) -> Table {
     .note(note)
 }
 
-/// `v` with non-positive entries replaced by NaN (gaps on a log axis).
-fn positive(v: &[f64]) -> Vec<f64> {
-    v.iter()
-        .map(|&x| if x > 0.0 { x } else { f64::NAN })
-        .collect()
+/// The moment errors against order and the variance share per order.
+fn convergence_figure(study: &MomentStudy, p: &PcConvergenceParams, note: &str) -> Figure {
+    Figure::grid(
+        format!(
+            "Convergence with the PC order (standard, Eq 6-41 start, 0–{} s): mean and σ errors \
+             against a {}-node quadrature and the order-{} PC, and the variance share per order",
+            p.horizon_s, p.quadrature_nodes, study.reference_order
+        ),
+        2,
+        vec![error_panel(study, p), energy_panel(study)],
+    )
+    .with_footnote(note)
 }
 
-fn convergence_figure(study: &MomentStudy, p: &PcConvergenceParams, note: &str) -> Figure {
+/// The worst mean and σ errors of each order against the quadrature and the
+/// high-order PC.
+fn error_panel(study: &MomentStudy, p: &PcConvergenceParams) -> Panel {
     let orders: Vec<f64> = study.rows.iter().map(|r| r.order as f64).collect();
     let pick =
         |f: &dyn Fn(&OrderErrors) -> f64| positive(&study.rows.iter().map(f).collect::<Vec<_>>());
-    let errors = Panel::new(
+    Panel::new(
         format!("Moment errors over 0–{} s", p.horizon_s),
         "Polynomial order p",
         "max error / peak σ",
@@ -492,7 +512,11 @@ fn convergence_figure(study: &MomentStudy, p: &PcConvergenceParams, note: &str) 
         )
         .color(2)
         .dashed(),
-    );
+    )
+}
+
+/// The share of each state's time-integrated variance in each order k ≥ 1.
+fn energy_panel(study: &MomentStudy) -> Panel {
     let k: Vec<f64> = (1..=study.energy_order).map(|k| k as f64).collect();
     let mut energy = Panel::new(
         format!("Variance share per order (p = {})", study.energy_order),
@@ -523,14 +547,5 @@ fn convergence_figure(study: &MomentStudy, p: &PcConvergenceParams, note: &str) 
             .color(i),
         );
     }
-    Figure::grid(
-        format!(
-            "Convergence with the PC order (standard, Eq 6-41 start, 0–{} s): mean and σ errors \
-             against a {}-node quadrature and the order-{} PC, and the variance share per order",
-            p.horizon_s, p.quadrature_nodes, study.reference_order
-        ),
-        2,
-        vec![errors, energy],
-    )
-    .with_footnote(note)
+    energy
 }

@@ -10,17 +10,25 @@
 //! dominated by those far tails (E\[θ²\] grows without bound), so no finite
 //! method — PC, Monte Carlo or quadrature — converges to them there.
 
-use crate::expansion::{expansion_input, PcExpansion, EQ_6_41_INITIAL_STATE, VARIANCE_NOTE};
+use crate::expansion::{
+    expansion_input, expansion_inputs, PcExpansion, EQ_6_41_INITIAL_STATE, EXPANSION_INPUT,
+    VARIANCE_NOTE,
+};
+use crate::figures::positive;
+use crate::pc_expand::{PcExpand, EXPANSION};
 use crate::reference::{peak_std, ExactReference};
 use anyhow::Context;
 use mavpc_engine::bench::{median_seconds, BenchCase, Measurement};
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, StepRun};
+use mavpc_engine::{
+    FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, StepRun, TableId,
+};
 use mavpc_numerics::polychaos::convergence::MomentErrors;
-use mavpc_numerics::polychaos::monte_carlo::{monte_carlo, MonteCarloSettings};
+use mavpc_numerics::polychaos::monte_carlo::{monte_carlo, MonteCarloResult, MonteCarloSettings};
 use mavpc_numerics::polychaos::statistics::state_moments;
 use mavpc_numerics::polychaos::{InputHistory, MomentSeries, StateMoments};
 use mavpc_render::figures::{Figure, Legend, Panel, Series};
 use mavpc_render::tables::{Precision, Table};
+use serde::{Deserialize, Serialize};
 use statrs::distribution::{ContinuousCDF, Normal};
 use std::path::Path;
 
@@ -55,6 +63,44 @@ mavpc_engine::step_params! {
 /// The Monte Carlo check step.
 pub struct PcMonteCarlo;
 
+/// PC against Monte Carlo: mean and σ of every state at selected times.
+pub const PC_MONTE_CARLO: TableId<StateComparisonRow> = TableId::new("ch6_pc_monte_carlo");
+/// PC of each order against Monte Carlo and the exact reference.
+pub const PC_MONTE_CARLO_BY_ORDER: TableId<OrderComparisonRow> =
+    TableId::new("ch6_pc_monte_carlo_by_order");
+/// The errors of the mean and σ against time, several orders and Monte Carlo.
+pub const PC_MONTE_CARLO_ERROR: FigureId = FigureId::new("ch6_pc_monte_carlo_error");
+
+/// The PC and Monte Carlo mean and σ of one state at one time.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StateComparisonRow {
+    /// The state's name and unit, `u (m/s)`.
+    pub state: String,
+    pub time_s: f64,
+    pub pc_mean: f64,
+    pub monte_carlo_mean: f64,
+    pub monte_carlo_mean_half_width: f64,
+    pub pc_std: f64,
+    pub monte_carlo_std: f64,
+    pub monte_carlo_std_half_width: f64,
+    /// 1 when the PC mean lies in the Monte Carlo interval, 0 otherwise.
+    pub pc_mean_inside_interval: usize,
+    /// 1 when the PC σ lies in the Monte Carlo interval, 0 otherwise.
+    pub pc_std_inside_interval: usize,
+}
+
+/// One order of the PC expansion against Monte Carlo and the exact reference.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OrderComparisonRow {
+    pub order: usize,
+    pub max_mean_deviation_in_half_widths: f64,
+    pub max_std_deviation_in_half_widths: f64,
+    pub fraction_inside_intervals: f64,
+    pub max_mean_error_over_peak_std: f64,
+    pub max_std_error_over_peak_std: f64,
+    pub monte_carlo_samples_for_equal_accuracy: f64,
+}
+
 impl Step for PcMonteCarlo {
     type Params = PcMonteCarloParams;
     const KIND: &'static str = "pc_monte_carlo";
@@ -63,24 +109,18 @@ impl Step for PcMonteCarlo {
         "PC against Monte Carlo (beyond the dissertation): mean and σ of every state per order, 0–20 s, with confidence intervals";
 
     fn inputs() -> Vec<InputSpec> {
-        vec![InputSpec::artifact(
-            "expansion",
-            "the `expansion` artifact of pc_expand",
-        )]
+        expansion_inputs()
     }
 
     fn outputs(_: &PcMonteCarloParams) -> Vec<OutputSpec> {
         vec![
-            OutputSpec::table(
-                "ch6_pc_monte_carlo",
+            PC_MONTE_CARLO.output(
                 "PC and Monte Carlo mean and σ of every state at selected times, with intervals",
             ),
-            OutputSpec::table(
-                "ch6_pc_monte_carlo_by_order",
+            PC_MONTE_CARLO_BY_ORDER.output(
                 "per order: deviation from Monte Carlo in interval half-widths, error against the exact reference, samples for equal accuracy",
             ),
-            OutputSpec::figure(
-                "ch6_pc_monte_carlo_error",
+            PC_MONTE_CARLO_ERROR.output(
                 "error of the mean and σ against time for several orders, and the Monte Carlo error",
             ),
         ]
@@ -97,9 +137,9 @@ impl Step for PcMonteCarlo {
         let note = expansion.provenance();
         let study = Study::new(&expansion, &reference(&expansion, p)?, p, ctx)?;
         let mut out = Outputs::new();
-        out.table("ch6_pc_monte_carlo", state_table(&study, p, &note)?);
-        out.table("ch6_pc_monte_carlo_by_order", order_table(&study, p, &note));
-        out.figure("ch6_pc_monte_carlo_error", error_figure(&study, p, &note));
+        out.table(PC_MONTE_CARLO, state_table(&study, p, &note)?);
+        out.table(PC_MONTE_CARLO_BY_ORDER, order_table(&study, p, &note));
+        out.figure(PC_MONTE_CARLO_ERROR, error_figure(&study, p, &note));
         Ok(out)
     }
 }
@@ -113,6 +153,29 @@ fn reference(expansion: &PcExpansion, p: &PcMonteCarloParams) -> anyhow::Result<
         p.horizon_s,
         p.quadrature_nodes,
     )
+}
+
+/// `settings.n_samples` frozen solutions of the standard expansion's
+/// intensity distribution from the initial state of `setup`, on its grid.
+fn run_monte_carlo(
+    expansion: &PcExpansion,
+    setup: &ExactReference,
+    settings: &MonteCarloSettings,
+) -> anyhow::Result<MonteCarloResult> {
+    Ok(monte_carlo(
+        &expansion.model.model,
+        expansion.settings.family,
+        &expansion.standard.system.parameter,
+        |_| setup.x0.clone(),
+        &setup.grid,
+        &InputHistory::Zero,
+        settings,
+    )?)
+}
+
+/// The mean and σ of every state of a Monte Carlo result.
+fn monte_carlo_moments(mc: &MonteCarloResult) -> Vec<MomentSeries> {
+    mc.series.iter().map(|s| s.moments.clone()).collect()
 }
 
 /// Mean, σ and full moments (for the kurtosis) of every physical state for
@@ -178,7 +241,7 @@ struct OrderResult {
 struct Study {
     state_names: Vec<String>,
     times_s: Vec<f64>,
-    monte_carlo: mavpc_numerics::polychaos::monte_carlo::MonteCarloResult,
+    monte_carlo: MonteCarloResult,
     monte_carlo_against_quadrature: MomentErrors,
     quadrature_fraction_inside: f64,
     quadrature: Vec<MomentSeries>,
@@ -187,10 +250,7 @@ struct Study {
 
 /// Deviation of `candidate` from the Monte Carlo result in units of its
 /// interval half-widths (t > 0: at t = 0 the initial state is exact).
-fn deviation(
-    mc: &mavpc_numerics::polychaos::monte_carlo::MonteCarloResult,
-    candidate: &[MomentSeries],
-) -> (f64, f64, f64) {
+fn deviation(mc: &MonteCarloResult, candidate: &[MomentSeries]) -> (f64, f64, f64) {
     let (mut mean_dev, mut std_dev_dev) = (0.0f64, 0.0f64);
     let (mut inside, mut total) = (0usize, 0usize);
     for (s, c) in mc.series.iter().zip(candidate) {
@@ -219,19 +279,9 @@ impl Study {
             seed: p.seed,
             confidence_level: p.confidence_level,
         };
-        let mc = monte_carlo(
-            &expansion.model.model,
-            expansion.settings.family,
-            &expansion.standard.system.parameter,
-            |_| setup.x0.clone(),
-            &setup.grid,
-            &InputHistory::Zero,
-            &settings,
-        )
-        .context("Monte Carlo reference")?;
+        let mc = run_monte_carlo(expansion, setup, &settings).context("Monte Carlo reference")?;
         ctx.advance(1);
-        let mc_series: Vec<MomentSeries> = mc.series.iter().map(|s| s.moments.clone()).collect();
-        let monte_carlo_against_quadrature = setup.errors(&mc_series, None)?;
+        let monte_carlo_against_quadrature = setup.errors(&monte_carlo_moments(&mc), None)?;
         let (_, _, quadrature_fraction_inside) = deviation(&mc, &setup.series);
         let mut orders = Vec::new();
         for &order in &p.orders {
@@ -294,29 +344,7 @@ fn state_table(study: &Study, p: &PcMonteCarloParams, note: &str) -> anyhow::Res
         .find(|o| o.order == p.table_order)
         .context("table order not computed")?;
     let grid_dt = study.times_s.get(1).copied().unwrap_or(p.dt_s);
-    let mut t = Table::new(
-        format!(
-            "PC (order {}) against Monte Carlo: mean and σ of every state",
-            p.table_order
-        ),
-        &[
-            "state",
-            "time_s",
-            "pc_mean",
-            "monte_carlo_mean",
-            "monte_carlo_mean_half_width",
-            "pc_std",
-            "monte_carlo_std",
-            "monte_carlo_std_half_width",
-            "pc_mean_inside_interval",
-            "pc_std_inside_interval",
-        ],
-    )
-    .with_all_precision(Precision::Significant(4))
-    .with_precision("state", Precision::Plain)
-    .with_precision("time_s", Precision::Plain)
-    .with_precision("pc_mean_inside_interval", Precision::Plain)
-    .with_precision("pc_std_inside_interval", Precision::Plain);
+    let mut rows = Vec::new();
     for (i, name) in study.state_names.iter().enumerate() {
         let mc = &study.monte_carlo.series[i];
         let pc = &order.series[i];
@@ -329,188 +357,136 @@ fn state_table(study: &Study, p: &PcMonteCarloParams, note: &str) -> anyhow::Res
                 p.horizon_s
             );
             let inside = |d: f64, h: f64| usize::from(d.abs() <= h);
-            t.push(vec![
-                name.as_str().into(),
-                time.into(),
-                pc.mean[k].into(),
-                mc.moments.mean[k].into(),
-                mc.mean_half_width[k].into(),
-                pc.std_dev[k].into(),
-                mc.moments.std_dev[k].into(),
-                mc.std_dev_half_width[k].into(),
-                inside(pc.mean[k] - mc.moments.mean[k], mc.mean_half_width[k]).into(),
-                inside(
+            rows.push(StateComparisonRow {
+                state: name.clone(),
+                time_s: time,
+                pc_mean: pc.mean[k],
+                monte_carlo_mean: mc.moments.mean[k],
+                monte_carlo_mean_half_width: mc.mean_half_width[k],
+                pc_std: pc.std_dev[k],
+                monte_carlo_std: mc.moments.std_dev[k],
+                monte_carlo_std_half_width: mc.std_dev_half_width[k],
+                pc_mean_inside_interval: inside(
+                    pc.mean[k] - mc.moments.mean[k],
+                    mc.mean_half_width[k],
+                ),
+                pc_std_inside_interval: inside(
                     pc.std_dev[k] - mc.moments.std_dev[k],
                     mc.std_dev_half_width[k],
-                )
-                .into(),
-            ]);
+                ),
+            });
         }
     }
-    Ok(t.note("States in the model's units (m/s, rad/s, rad); inside: 1 when the PC value lies in the Monte Carlo interval.")
+    Ok(PC_MONTE_CARLO
+        .table(
+            format!(
+                "PC (order {}) against Monte Carlo: mean and σ of every state",
+                p.table_order
+            ),
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(4))
+        .with_precision("state", Precision::Plain)
+        .with_precision("time_s", Precision::Plain)
+        .with_precision("pc_mean_inside_interval", Precision::Plain)
+        .with_precision("pc_std_inside_interval", Precision::Plain)
+        .note("States in the model's units (m/s, rad/s, rad); inside: 1 when the PC value lies in the Monte Carlo interval.")
         .note(settings_note(p))
         .note(VARIANCE_NOTE)
         .note(note))
 }
 
 fn order_table(study: &Study, p: &PcMonteCarloParams, note: &str) -> Table {
-    let mut t = Table::new(
-        format!(
-            "PC of each order against Monte Carlo and against the exact reference, 0–{} s",
-            p.horizon_s
-        ),
-        &[
-            "order",
-            "max_mean_deviation_in_half_widths",
-            "max_std_deviation_in_half_widths",
-            "fraction_inside_intervals",
-            "max_mean_error_over_peak_std",
-            "max_std_error_over_peak_std",
-            "monte_carlo_samples_for_equal_accuracy",
-        ],
-    )
-    .with_all_precision(Precision::Significant(3))
-    .with_precision("order", Precision::Plain)
-    .with_precision(
-        "monte_carlo_samples_for_equal_accuracy",
-        Precision::Significant(3),
-    );
-    for o in &study.orders {
-        t.push(vec![
-            o.order.into(),
-            o.mean_deviation_in_half_widths.into(),
-            o.std_deviation_in_half_widths.into(),
-            o.fraction_inside.into(),
-            o.against_quadrature.max_mean_error_over_peak_std.into(),
-            o.against_quadrature.max_std_error_over_peak_std.into(),
-            o.samples_for_equal_accuracy.into(),
-        ]);
-    }
+    let rows: Vec<OrderComparisonRow> = study
+        .orders
+        .iter()
+        .map(|o| OrderComparisonRow {
+            order: o.order,
+            max_mean_deviation_in_half_widths: o.mean_deviation_in_half_widths,
+            max_std_deviation_in_half_widths: o.std_deviation_in_half_widths,
+            fraction_inside_intervals: o.fraction_inside,
+            max_mean_error_over_peak_std: o.against_quadrature.max_mean_error_over_peak_std,
+            max_std_error_over_peak_std: o.against_quadrature.max_std_error_over_peak_std,
+            monte_carlo_samples_for_equal_accuracy: o.samples_for_equal_accuracy,
+        })
+        .collect();
     let mc = &study.monte_carlo_against_quadrature;
-    t.note(format!(
-        "Deviations: worst over states and output times t > 0 of |PC − MC| in units of the \
-         Monte Carlo half-width; fraction: share of (state, time) pairs with mean and σ both \
-         inside. Errors: worst |Δμ| and |Δσ| against a {}-node Gauss quadrature of the exact \
-         frozen solutions, relative to each state's peak σ. Samples for equal accuracy: the \
-         Monte Carlo size whose {} % half-widths equal that error at every time.",
-        p.quadrature_nodes,
-        100.0 * p.confidence_level
-    ))
-    .note(format!(
-        "The Monte Carlo result itself differs from the quadrature reference by at most {:.3e} \
-         (mean) and {:.3e} (σ) of the peak σ; the reference lies inside the Monte Carlo \
-         intervals at {:.1} % of the (state, time) pairs.",
-        mc.max_mean_error_over_peak_std,
-        mc.max_std_error_over_peak_std,
-        100.0 * study.quadrature_fraction_inside
-    ))
-    .note(settings_note(p))
-    .note(VARIANCE_NOTE)
-    .note(note)
+    PC_MONTE_CARLO_BY_ORDER
+        .table(
+            format!(
+                "PC of each order against Monte Carlo and against the exact reference, 0–{} s",
+                p.horizon_s
+            ),
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(3))
+        .with_precision("order", Precision::Plain)
+        .with_precision(
+            "monte_carlo_samples_for_equal_accuracy",
+            Precision::Significant(3),
+        )
+        .note(format!(
+            "Deviations: worst over states and output times t > 0 of |PC − MC| in units of the \
+             Monte Carlo half-width; fraction: share of (state, time) pairs with mean and σ both \
+             inside. Errors: worst |Δμ| and |Δσ| against a {}-node Gauss quadrature of the exact \
+             frozen solutions, relative to each state's peak σ. Samples for equal accuracy: the \
+             Monte Carlo size whose {} % half-widths equal that error at every time.",
+            p.quadrature_nodes,
+            100.0 * p.confidence_level
+        ))
+        .note(format!(
+            "The Monte Carlo result itself differs from the quadrature reference by at most {:.3e} \
+             (mean) and {:.3e} (σ) of the peak σ; the reference lies inside the Monte Carlo \
+             intervals at {:.1} % of the (state, time) pairs.",
+            mc.max_mean_error_over_peak_std,
+            mc.max_std_error_over_peak_std,
+            100.0 * study.quadrature_fraction_inside
+        ))
+        .note(settings_note(p))
+        .note(VARIANCE_NOTE)
+        .note(note)
+}
+
+/// At each output time, the worst over the states of `deviation(reference,
+/// other, time)` relative to the state's peak σ in `reference` (NaN where it
+/// is 0: a gap on the log axis).
+fn worst_relative_to_peak<T>(
+    reference: &[MomentSeries],
+    other: &[T],
+    deviation: impl Fn(&MomentSeries, &T, usize) -> f64,
+) -> Vec<f64> {
+    let n = reference[0].times_s.len();
+    let worst: Vec<f64> = (0..n)
+        .map(|k| {
+            reference
+                .iter()
+                .zip(other)
+                .map(|(r, o)| deviation(r, o, k) / peak_std(r))
+                .fold(0.0, f64::max)
+        })
+        .collect();
+    positive(&worst)
 }
 
 /// Worst over the states, at each time, of |x − reference|/peak σ for the
 /// mean (`std == false`) or σ.
 fn error_in_time(reference: &[MomentSeries], candidate: &[MomentSeries], std: bool) -> Vec<f64> {
-    let n = reference[0].times_s.len();
-    (0..n)
-        .map(|k| {
-            let e = reference
-                .iter()
-                .zip(candidate)
-                .map(|(r, c)| {
-                    let d = if std {
-                        c.std_dev[k] - r.std_dev[k]
-                    } else {
-                        c.mean[k] - r.mean[k]
-                    };
-                    d.abs() / peak_std(r)
-                })
-                .fold(0.0, f64::max);
-            if e > 0.0 {
-                e
-            } else {
-                f64::NAN
-            }
-        })
-        .collect()
+    worst_relative_to_peak(reference, candidate, |r, c, k| {
+        let d = if std {
+            c.std_dev[k] - r.std_dev[k]
+        } else {
+            c.mean[k] - r.mean[k]
+        };
+        d.abs()
+    })
 }
 
 fn error_figure(study: &Study, p: &PcMonteCarloParams, note: &str) -> Figure {
-    let mc_series: Vec<MomentSeries> = study
-        .monte_carlo
-        .series
-        .iter()
-        .map(|s| s.moments.clone())
+    let mc_series = monte_carlo_moments(&study.monte_carlo);
+    let panels = [(false, "mean"), (true, "σ")]
+        .into_iter()
+        .map(|(std, what)| error_panel(study, &mc_series, p, std, what))
         .collect();
-    let mut panels = Vec::new();
-    for (std, what) in [(false, "mean"), (true, "σ")] {
-        let mut panel = Panel::new(
-            format!("Error of the {what}"),
-            "Time (s)",
-            format!("|Δ{what}| / peak σ (worst state)"),
-        )
-        .x_range(0.0, p.horizon_s)
-        .y_log()
-        .legend(Legend::LowerRight);
-        for (k, o) in study
-            .orders
-            .iter()
-            .filter(|o| p.figure_orders.contains(&o.order))
-            .enumerate()
-        {
-            panel.push(
-                Series::line(
-                    format!("PC order {}", o.order),
-                    &study.times_s,
-                    &error_in_time(&study.quadrature, &o.series, std),
-                )
-                .color(k),
-            );
-        }
-        panel.push(
-            Series::line(
-                format!("Monte Carlo, n = {}", p.n_samples),
-                &study.times_s,
-                &error_in_time(&study.quadrature, &mc_series, std),
-            )
-            .color(6)
-            .dotted(),
-        );
-        let half_width: Vec<f64> = (0..study.times_s.len())
-            .map(|k| {
-                let h = study
-                    .monte_carlo
-                    .series
-                    .iter()
-                    .zip(&study.quadrature)
-                    .map(|(s, r)| {
-                        let w = if std {
-                            s.std_dev_half_width[k]
-                        } else {
-                            s.mean_half_width[k]
-                        };
-                        w / peak_std(r)
-                    })
-                    .fold(0.0, f64::max);
-                if h > 0.0 {
-                    h
-                } else {
-                    f64::NAN
-                }
-            })
-            .collect();
-        panel.push(
-            Series::line(
-                format!("Monte Carlo {} % half-width", 100.0 * p.confidence_level),
-                &study.times_s,
-                &half_width,
-            )
-            .color(6)
-            .dashed(),
-        );
-        panels.push(panel);
-    }
     Figure::grid(
         format!(
             "Error of PC (orders {:?}) and of Monte Carlo ({} samples) against a {}-node \
@@ -524,6 +500,67 @@ fn error_figure(study: &Study, p: &PcMonteCarloParams, note: &str) -> Figure {
     .with_footnote(note)
 }
 
+/// The error of the mean (`std == false`) or σ against time: the drawn PC
+/// orders, Monte Carlo, and the Monte Carlo half-width.
+fn error_panel(
+    study: &Study,
+    mc_series: &[MomentSeries],
+    p: &PcMonteCarloParams,
+    std: bool,
+    what: &str,
+) -> Panel {
+    let mut panel = Panel::new(
+        format!("Error of the {what}"),
+        "Time (s)",
+        format!("|Δ{what}| / peak σ (worst state)"),
+    )
+    .x_range(0.0, p.horizon_s)
+    .y_log()
+    .legend(Legend::LowerRight);
+    for (k, o) in study
+        .orders
+        .iter()
+        .filter(|o| p.figure_orders.contains(&o.order))
+        .enumerate()
+    {
+        panel.push(
+            Series::line(
+                format!("PC order {}", o.order),
+                &study.times_s,
+                &error_in_time(&study.quadrature, &o.series, std),
+            )
+            .color(k),
+        );
+    }
+    panel.push(
+        Series::line(
+            format!("Monte Carlo, n = {}", p.n_samples),
+            &study.times_s,
+            &error_in_time(&study.quadrature, mc_series, std),
+        )
+        .color(6)
+        .dotted(),
+    );
+    let half_width =
+        worst_relative_to_peak(&study.quadrature, &study.monte_carlo.series, |_, s, k| {
+            if std {
+                s.std_dev_half_width[k]
+            } else {
+                s.mean_half_width[k]
+            }
+        });
+    panel.push(
+        Series::line(
+            format!("Monte Carlo {} % half-width", 100.0 * p.confidence_level),
+            &study.times_s,
+            &half_width,
+        )
+        .color(6)
+        .dashed(),
+    );
+    panel
+}
+
 // ------------------------------------------------------------- benchmarks
 
 /// Relative accuracy (of the peak σ, mean and σ, over 0–20 s) at which PC
@@ -532,7 +569,9 @@ const BENCH_ACCURACY: f64 = 0.01;
 
 /// The `expansion` artifact of the last pipeline run.
 fn load_expansion(root: &Path) -> anyhow::Result<PcExpansion> {
-    let path = root.join("results/artifacts/pc_expand/expansion.json");
+    let path = root
+        .join("results/artifacts/pc_expand")
+        .join(format!("{}.json", EXPANSION.name()));
     let text = std::fs::read_to_string(&path).with_context(|| {
         format!(
             "{}: not found; run `mavpc run pipeline.yaml` first (the benchmark uses the model \
@@ -563,15 +602,15 @@ fn bench_pc_compute(root: &Path) -> anyhow::Result<Vec<Measurement>> {
     let mut each = [0.0; 3];
     let total = median_seconds(3, || {
         let t0 = std::time::Instant::now();
-        let expanded = run_default::<super::PcExpand>("model", &model)?;
-        let expansion = match expanded.get("expansion") {
+        let expanded = run_default::<PcExpand>("model", &model)?;
+        let expansion = match expanded.get(EXPANSION) {
             Some(mavpc_engine::Artifact::Value(v)) => v.clone(),
             _ => anyhow::bail!("pc_expand returned no `expansion` value"),
         };
         let t1 = std::time::Instant::now();
-        run_default::<super::PcConvergence>("expansion", &expansion)?;
+        run_default::<super::PcConvergence>(EXPANSION_INPUT, &expansion)?;
         let t2 = std::time::Instant::now();
-        run_default::<super::PcSimulate>("expansion", &expansion)?;
+        run_default::<super::PcSimulate>(EXPANSION_INPUT, &expansion)?;
         let t3 = std::time::Instant::now();
         each = [
             (t1 - t0).as_secs_f64(),
@@ -621,17 +660,8 @@ fn bench_pc_vs_monte_carlo(root: &Path) -> anyhow::Result<Vec<Measurement>> {
     };
     let mut mc_error = 0.0;
     let mc_s = median_seconds(1, || {
-        let mc = monte_carlo(
-            &expansion.model.model,
-            expansion.settings.family,
-            &expansion.standard.system.parameter,
-            |_| setup.x0.clone(),
-            &setup.grid,
-            &InputHistory::Zero,
-            &settings,
-        )?;
-        let series: Vec<MomentSeries> = mc.series.iter().map(|s| s.moments.clone()).collect();
-        mc_error = accuracy(&setup.errors(&series, None)?);
+        let mc = run_monte_carlo(&expansion, &setup, &settings)?;
+        mc_error = accuracy(&setup.errors(&monte_carlo_moments(&mc), None)?);
         Ok(())
     })?;
     Ok(vec![
