@@ -19,7 +19,7 @@ use mavpc_aero::parametric_mc::{
     compare_with_reference, gaussian_parameter_samples, monte_carlo_parametric,
     scheduled_intensity_run, MonteCarloMoments, ScheduledConfig, ScheduledResult,
 };
-use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext};
+use mavpc_engine::{FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId};
 use mavpc_numerics::linsys::{Matrix, ParametricStateSpace, Vector};
 use mavpc_numerics::polychaos::{
     expand, initial, simulate_expanded, statistics, Basis, Family, InputHistory, Normalization,
@@ -29,6 +29,7 @@ use mavpc_numerics::turbulence::DrydenTurbulence;
 use mavpc_render::figures::{Figure, Legend, Panel, Series, SeriesKind};
 use mavpc_render::tables::{Precision, Table};
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 
 mavpc_engine::step_params! {
     /// Parameters of `genmav_turbulence_mc`.
@@ -76,6 +77,53 @@ mavpc_engine::step_params! {
 /// The GenMAV turbulence Monte Carlo step.
 pub struct GenmavTurbulenceMc;
 
+/// Monte Carlo mean and σ with 95 % intervals against PC, per σ_I, time and state.
+pub const TIME_DOMAIN_MC_VS_PC: TableId<TimeDomainRow> = TableId::new("ch6_time_domain_mc_vs_pc");
+/// Per σ_I: how often the PC moments fall in the Monte Carlo intervals.
+pub const TIME_DOMAIN_MC_VS_PC_SUMMARY: TableId<TimeDomainSummaryRow> =
+    TableId::new("ch6_time_domain_mc_vs_pc_summary");
+/// PC mean ± 3σ against the Monte Carlo mean ± 3 sd, four states.
+pub const TIME_DOMAIN_MC_VS_PC_TRAJECTORIES: FigureId =
+    FigureId::new("ch6_time_domain_mc_vs_pc_trajectories");
+/// §9.2 example per averaging time: a column per state for η and for the
+/// frozen rms.
+pub const SCHEDULED_DRYDEN: TableId = TableId::new("ch9_scheduled_dryden");
+/// §9.2 example: the intensity estimate, the response and η against T.
+pub const SCHEDULED_DRYDEN_HISTORIES: FigureId = FigureId::new("ch9_scheduled_dryden_histories");
+
+/// Monte Carlo against PC for one σ_I, time and state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TimeDomainRow {
+    pub intensity_sd_pct: f64,
+    pub time_s: f64,
+    pub state: String,
+    pub unit: String,
+    pub mc_mean: f64,
+    pub mc_mean_ci95_half_width: f64,
+    pub pc_mean: f64,
+    pub mc_sd: f64,
+    pub mc_sd_ci95_low: f64,
+    pub mc_sd_ci95_high: f64,
+    pub pc_sd: f64,
+    pub mc_skewness: f64,
+    /// None where the PC variance is zero.
+    pub pc_skewness: Option<f64>,
+    pub mc_fraction_outside_3sd: f64,
+}
+
+/// Monte Carlo against PC over whole trajectories, for one σ_I.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TimeDomainSummaryRow {
+    pub intensity_sd_pct: f64,
+    pub samples: usize,
+    pub pc_mean_inside_fraction: f64,
+    pub pc_sd_inside_fraction: f64,
+    pub worst_mean_deviation_half_widths: f64,
+    pub unstable_samples: usize,
+    pub negative_intensity_samples: usize,
+    pub max_fraction_outside_3sd: f64,
+}
+
 /// Turbulence intensity of the model's reference (Eq 6-39: Ĩ = I − 3.5 %).
 fn nominal_intensity_pct(model: &ParametricStateSpace) -> f64 {
     model.parameter_reference
@@ -97,24 +145,18 @@ impl Step for GenmavTurbulenceMc {
 
     fn outputs(_: &GenmavTurbulenceMcParams) -> Vec<OutputSpec> {
         vec![
-            OutputSpec::table(
-                "ch6_time_domain_mc_vs_pc",
+            TIME_DOMAIN_MC_VS_PC.output(
                 "Monte Carlo mean and σ with 95 % intervals against the PC mean and σ, per σ_I, time and state",
             ),
-            OutputSpec::table(
-                "ch6_time_domain_mc_vs_pc_summary",
+            TIME_DOMAIN_MC_VS_PC_SUMMARY.output(
                 "per σ_I: how often the PC moments fall in the Monte Carlo intervals, unstable and negative-intensity samples",
             ),
-            OutputSpec::figure(
-                "ch6_time_domain_mc_vs_pc_trajectories",
-                "PC mean ± 3σ against the Monte Carlo mean ± 3 sd, four states",
-            ),
-            OutputSpec::table(
-                "ch9_scheduled_dryden",
+            TIME_DOMAIN_MC_VS_PC_TRAJECTORIES
+                .output("PC mean ± 3σ against the Monte Carlo mean ± 3 sd, four states"),
+            SCHEDULED_DRYDEN.output(
                 "§9.2 example: intensity estimate scatter and η = σ_scheduled/σ_frozen per averaging time",
             ),
-            OutputSpec::figure(
-                "ch9_scheduled_dryden_histories",
+            SCHEDULED_DRYDEN_HISTORIES.output(
                 "§9.2 example: moving-average intensity, scheduled against frozen response, η against T",
             ),
         ]
@@ -131,17 +173,7 @@ impl Step for GenmavTurbulenceMc {
             .artifacts("model")
             .first()
             .map_or_else(String::new, |a| a.reference.clone());
-        anyhow::ensure!(
-            !p.intensity_sd_pct.is_empty(),
-            "param `intensity_sd_pct`: expected at least one σ_I"
-        );
-        anyhow::ensure!(
-            p.initial_state.len() == model.states.len(),
-            "param `initial_state`: {} values, but {source} has {} states ({})",
-            p.initial_state.len(),
-            model.states.len(),
-            state_names(model)
-        );
+        check_params(p, model, &source)?;
         let note = format!(
             "Model: {} from {source}. {}",
             artifact.equation, artifact.data_note
@@ -150,82 +182,123 @@ impl Step for GenmavTurbulenceMc {
             (p.intensity_sd_pct.len() + p.averaging_times_s.len()) as u64,
             "runs",
         );
-        let checks = p
-            .intensity_sd_pct
-            .par_iter()
-            .map(|&sigma| {
-                let c = random_intensity_check(model, p, sigma);
-                ctx.advance(1);
-                c
-            })
-            .collect::<anyhow::Result<Vec<_>>>()?;
+        let checks = random_intensity_checks(model, p, ctx)?;
         let turbulence = dryden(model, p);
         let gust_entry = gust_entry(model).map_err(|e| anyhow::anyhow!("{source}: {e}"))?;
-        let scheduled = p
-            .averaging_times_s
-            .par_iter()
-            .map(|&t| {
-                // Only the run the figure shows keeps a history (≈ 2000 points).
-                let record_every = if t == p.history_averaging_time_s {
-                    (p.scheduled_duration_s / (2.0 * p.gust_step_s) / 2000.0)
-                        .ceil()
-                        .max(1.0) as usize
-                } else {
-                    0
-                };
-                let r = scheduled_intensity_run(
-                    model,
-                    &ScheduledConfig {
-                        turbulence,
-                        gust_entry: gust_entry.clone(),
-                        averaging_time: t,
-                        gust_step: p.gust_step_s,
-                        duration: p.scheduled_duration_s,
-                        burn_in: p.scheduled_burn_in_s,
-                        seed: p.seed + 1,
-                        record_every,
-                    },
-                )
-                .map_err(|e| anyhow::anyhow!("§9.2 example, T = {t} s: {e}"));
-                ctx.advance(1);
-                r
-            })
-            .collect::<anyhow::Result<Vec<_>>>()?;
+        let scheduled = scheduled_runs(model, &turbulence, &gust_entry, p, ctx)?;
 
         let mut out = Outputs::new();
         out.table(
-            "ch6_time_domain_mc_vs_pc",
+            TIME_DOMAIN_MC_VS_PC,
             comparison_table(model, &checks, p, &note),
         );
         out.table(
-            "ch6_time_domain_mc_vs_pc_summary",
+            TIME_DOMAIN_MC_VS_PC_SUMMARY,
             summary_table(model, &checks, p, &note),
         );
         out.figure(
-            "ch6_time_domain_mc_vs_pc_trajectories",
+            TIME_DOMAIN_MC_VS_PC_TRAJECTORIES,
             comparison_figure(model, &checks[0], p, &note),
         );
         out.table(
-            "ch9_scheduled_dryden",
+            SCHEDULED_DRYDEN,
             scheduled_table(model, &turbulence, &scheduled, p, &note),
         );
-        let shown = p
-            .averaging_times_s
-            .iter()
-            .position(|t| *t == p.history_averaging_time_s)
-            .ok_or_else(|| {
-                anyhow::anyhow!(
-                    "param `history_averaging_time_s` = {}: expected one of `averaging_times_s` {:?}",
-                    p.history_averaging_time_s,
-                    p.averaging_times_s
-                )
-            })?;
         out.figure(
-            "ch9_scheduled_dryden_histories",
-            scheduled_figure(model, &scheduled, shown, p, &note),
+            SCHEDULED_DRYDEN_HISTORIES,
+            scheduled_figure(model, &scheduled, shown_history(p)?, p, &note),
         );
         Ok(out)
     }
+}
+
+/// At least one σ_I, and an initial state for every state of the model.
+fn check_params(
+    p: &GenmavTurbulenceMcParams,
+    model: &ParametricStateSpace,
+    source: &str,
+) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        !p.intensity_sd_pct.is_empty(),
+        "param `intensity_sd_pct`: expected at least one σ_I"
+    );
+    anyhow::ensure!(
+        p.initial_state.len() == model.states.len(),
+        "param `initial_state`: {} values, but {source} has {} states ({})",
+        p.initial_state.len(),
+        model.states.len(),
+        state_names(model)
+    );
+    Ok(())
+}
+
+/// The Monte Carlo and PC moments of every σ_I, in parallel.
+fn random_intensity_checks(
+    model: &ParametricStateSpace,
+    p: &GenmavTurbulenceMcParams,
+    ctx: &StepContext,
+) -> anyhow::Result<Vec<IntensityCheck>> {
+    p.intensity_sd_pct
+        .par_iter()
+        .map(|&sigma| {
+            let c = random_intensity_check(model, p, sigma);
+            ctx.advance(1);
+            c
+        })
+        .collect()
+}
+
+/// The §9.2 example for every averaging time, in parallel.
+fn scheduled_runs(
+    model: &ParametricStateSpace,
+    turbulence: &DrydenTurbulence,
+    gust_entry: &Matrix,
+    p: &GenmavTurbulenceMcParams,
+    ctx: &StepContext,
+) -> anyhow::Result<Vec<ScheduledResult>> {
+    p.averaging_times_s
+        .par_iter()
+        .map(|&t| {
+            // Only the run the figure shows keeps a history (≈ 2000 points).
+            let record_every = if t == p.history_averaging_time_s {
+                (p.scheduled_duration_s / (2.0 * p.gust_step_s) / 2000.0)
+                    .ceil()
+                    .max(1.0) as usize
+            } else {
+                0
+            };
+            let r = scheduled_intensity_run(
+                model,
+                &ScheduledConfig {
+                    turbulence: *turbulence,
+                    gust_entry: gust_entry.clone(),
+                    averaging_time: t,
+                    gust_step: p.gust_step_s,
+                    duration: p.scheduled_duration_s,
+                    burn_in: p.scheduled_burn_in_s,
+                    seed: p.seed + 1,
+                    record_every,
+                },
+            )
+            .map_err(|e| anyhow::anyhow!("§9.2 example, T = {t} s: {e}"));
+            ctx.advance(1);
+            r
+        })
+        .collect()
+}
+
+/// The index of the averaging time whose history the figure shows.
+fn shown_history(p: &GenmavTurbulenceMcParams) -> anyhow::Result<usize> {
+    p.averaging_times_s
+        .iter()
+        .position(|t| *t == p.history_averaging_time_s)
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "param `history_averaging_time_s` = {}: expected one of `averaging_times_s` {:?}",
+                p.history_averaging_time_s,
+                p.averaging_times_s
+            )
+        })
 }
 
 fn state_names(model: &ParametricStateSpace) -> String {
@@ -290,37 +363,7 @@ fn comparison_table(
     p: &GenmavTurbulenceMcParams,
     note: &str,
 ) -> Table {
-    let mut t = Table::new(
-        format!(
-            "Time-domain Monte Carlo of the GenMAV model with I = {} % + Ĩ, Ĩ ~ N(0, σ_I²) drawn per trajectory, from the Eq 6-41 initial condition, against Hermite PC of order {}",
-            nominal_intensity_pct(model),
-            p.pc_order
-        ),
-        &[
-            "intensity_sd_pct",
-            "time_s",
-            "state",
-            "unit",
-            "mc_mean",
-            "mc_mean_ci95_half_width",
-            "pc_mean",
-            "mc_sd",
-            "mc_sd_ci95_low",
-            "mc_sd_ci95_high",
-            "pc_sd",
-            "mc_skewness",
-            "pc_skewness",
-            "mc_fraction_outside_3sd",
-        ],
-    )
-    .with_all_precision(Precision::Significant(4))
-    .with_precision("intensity_sd_pct", Precision::Plain)
-    .with_precision("time_s", Precision::Plain)
-    .note(note)
-    .note(format!(
-        "{} trajectories per σ_I, each propagated exactly (e^(A(Ĩ)Δt)); one ChaCha8 stream per trajectory, base seed {}. The PC moments are computed in this step from the same model (Galerkin projection, exact propagation), not read from the PC step. sd intervals: chi-square (exact for Gaussian states).",
-        p.samples, p.seed
-    ));
+    let mut rows = Vec::new();
     for c in checks {
         let mc = &c.monte_carlo;
         for &time in &p.table_times_s {
@@ -333,26 +376,41 @@ fn comparison_table(
             };
             for (i, s) in model.states.iter().enumerate() {
                 let pc = &c.pc[i][k];
-                t.push(vec![
-                    c.sigma_pct.into(),
-                    mc.time[k].into(),
-                    s.name.as_str().into(),
-                    s.unit.as_str().into(),
-                    mc.mean[k][i].into(),
-                    mc.mean_half_width_95[k][i].into(),
-                    pc.mean.into(),
-                    mc.sd[k][i].into(),
-                    mc.sd_lower_95[k][i].into(),
-                    mc.sd_upper_95[k][i].into(),
-                    pc.std_dev.into(),
-                    mc.skewness[k][i].into(),
-                    pc.skewness.into(),
-                    mc.fraction_outside_3sd[k][i].into(),
-                ]);
+                rows.push(TimeDomainRow {
+                    intensity_sd_pct: c.sigma_pct,
+                    time_s: mc.time[k],
+                    state: s.name.clone(),
+                    unit: s.unit.clone(),
+                    mc_mean: mc.mean[k][i],
+                    mc_mean_ci95_half_width: mc.mean_half_width_95[k][i],
+                    pc_mean: pc.mean,
+                    mc_sd: mc.sd[k][i],
+                    mc_sd_ci95_low: mc.sd_lower_95[k][i],
+                    mc_sd_ci95_high: mc.sd_upper_95[k][i],
+                    pc_sd: pc.std_dev,
+                    mc_skewness: mc.skewness[k][i],
+                    pc_skewness: pc.skewness,
+                    mc_fraction_outside_3sd: mc.fraction_outside_3sd[k][i],
+                });
             }
         }
     }
-    t
+    TIME_DOMAIN_MC_VS_PC.table(
+        format!(
+            "Time-domain Monte Carlo of the GenMAV model with I = {} % + Ĩ, Ĩ ~ N(0, σ_I²) drawn per trajectory, from the Eq 6-41 initial condition, against Hermite PC of order {}",
+            nominal_intensity_pct(model),
+            p.pc_order
+        ),
+        &rows,
+    )
+    .with_all_precision(Precision::Significant(4))
+    .with_precision("intensity_sd_pct", Precision::Plain)
+    .with_precision("time_s", Precision::Plain)
+    .note(note)
+    .note(format!(
+        "{} trajectories per σ_I, each propagated exactly (e^(A(Ĩ)Δt)); one ChaCha8 stream per trajectory, base seed {}. The PC moments are computed in this step from the same model (Galerkin projection, exact propagation), not read from the PC step. sd intervals: chi-square (exact for Gaussian states).",
+        p.samples, p.seed
+    ))
 }
 
 fn summary_table(
@@ -361,59 +419,53 @@ fn summary_table(
     p: &GenmavTurbulenceMcParams,
     note: &str,
 ) -> Table {
-    let mut t = Table::new(
-        "Time-domain Monte Carlo against PC, whole trajectories: fraction of (time, state) points where the PC moment lies in the Monte Carlo 95 % interval",
-        &[
-            "intensity_sd_pct",
-            "samples",
-            "pc_mean_inside_fraction",
-            "pc_sd_inside_fraction",
-            "worst_mean_deviation_half_widths",
-            "unstable_samples",
-            "negative_intensity_samples",
-            "max_fraction_outside_3sd",
-        ],
-    )
-    .with_precision("pc_mean_inside_fraction", Precision::Decimals(3))
-    .with_precision("pc_sd_inside_fraction", Precision::Decimals(3))
-    .with_precision("worst_mean_deviation_half_widths", Precision::Significant(3))
-    .with_precision("max_fraction_outside_3sd", Precision::Decimals(4))
-    .note(note)
-    .note(format!(
-        "Every grid time from t = 0 counts (at t = 0 both spreads are zero). A 95 % interval misses its target in about 5 % of points by chance (neighbouring times are strongly correlated, so the fraction varies more than binomially). Unstable: eig(A0 + Ĩ A1) with a positive real part. Negative intensity: {} % + Ĩ < 0 (kept, to test the PC algebra on the same Gaussian law). The dissertation's Fig 5-2 found 3 of 100 paths outside ±3σ.",
-        nominal_intensity_pct(model)
-    ));
-    for c in checks {
-        let mean = pc_series(c, |m| m.mean);
-        let sd = pc_series(c, |m| m.std_dev);
-        let agreement = compare_with_reference(&c.monte_carlo, &mean, &sd);
-        let mc = &c.monte_carlo;
-        let max_outside = mc
-            .fraction_outside_3sd
-            .iter()
-            .flatten()
-            .copied()
-            .fold(0.0, f64::max);
-        let (inside_mean, inside_sd, worst) =
-            agreement.map_or((f64::NAN, f64::NAN, f64::NAN), |a| {
-                (
-                    a.mean_inside_fraction,
-                    a.sd_inside_fraction,
-                    a.worst_mean_deviation,
-                )
-            });
-        t.push(vec![
-            c.sigma_pct.into(),
-            p.samples.into(),
-            inside_mean.into(),
-            inside_sd.into(),
-            worst.into(),
-            mc.unstable_samples.into(),
-            c.negative_intensity_samples.into(),
-            max_outside.into(),
-        ]);
-    }
-    t
+    let rows: Vec<TimeDomainSummaryRow> = checks
+        .iter()
+        .map(|c| {
+            let mean = pc_series(c, |m| m.mean);
+            let sd = pc_series(c, |m| m.std_dev);
+            let agreement = compare_with_reference(&c.monte_carlo, &mean, &sd);
+            let mc = &c.monte_carlo;
+            let max_outside = mc
+                .fraction_outside_3sd
+                .iter()
+                .flatten()
+                .copied()
+                .fold(0.0, f64::max);
+            let (inside_mean, inside_sd, worst) =
+                agreement.map_or((f64::NAN, f64::NAN, f64::NAN), |a| {
+                    (
+                        a.mean_inside_fraction,
+                        a.sd_inside_fraction,
+                        a.worst_mean_deviation,
+                    )
+                });
+            TimeDomainSummaryRow {
+                intensity_sd_pct: c.sigma_pct,
+                samples: p.samples,
+                pc_mean_inside_fraction: inside_mean,
+                pc_sd_inside_fraction: inside_sd,
+                worst_mean_deviation_half_widths: worst,
+                unstable_samples: mc.unstable_samples,
+                negative_intensity_samples: c.negative_intensity_samples,
+                max_fraction_outside_3sd: max_outside,
+            }
+        })
+        .collect();
+    TIME_DOMAIN_MC_VS_PC_SUMMARY
+        .table(
+            "Time-domain Monte Carlo against PC, whole trajectories: fraction of (time, state) points where the PC moment lies in the Monte Carlo 95 % interval",
+            &rows,
+        )
+        .with_precision("pc_mean_inside_fraction", Precision::Decimals(3))
+        .with_precision("pc_sd_inside_fraction", Precision::Decimals(3))
+        .with_precision("worst_mean_deviation_half_widths", Precision::Significant(3))
+        .with_precision("max_fraction_outside_3sd", Precision::Decimals(4))
+        .note(note)
+        .note(format!(
+            "Every grid time from t = 0 counts (at t = 0 both spreads are zero). A 95 % interval misses its target in about 5 % of points by chance (neighbouring times are strongly correlated, so the fraction varies more than binomially). Unstable: eig(A0 + Ĩ A1) with a positive real part. Negative intensity: {} % + Ĩ < 0 (kept, to test the PC algebra on the same Gaussian law). The dissertation's Fig 5-2 found 3 of 100 paths outside ±3σ.",
+            nominal_intensity_pct(model)
+        ))
 }
 
 fn comparison_figure(
@@ -532,6 +584,7 @@ fn scheduled_table(
         ));
     }
     let names: Vec<&str> = columns.iter().map(String::as_str).collect();
+    // η and the frozen rms of every state of the model: the columns depend on the data.
     let mut t = Table::new(
         format!(
             "Dissertation §9.2 example: Dryden gusts (V = {} m/s, σ_u = σ_w = {:.4} m/s, L_u = {} m, L_w = {} m) drive the model while a moving average of the intensity schedules it; η = σ_scheduled/σ_frozen on the same gust sample",
