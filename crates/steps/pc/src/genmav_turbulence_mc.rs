@@ -77,6 +77,9 @@ mavpc_engine::step_params! {
 /// The GenMAV turbulence Monte Carlo step.
 pub struct GenmavTurbulenceMc;
 
+/// The input slot that takes the Eq 6-40 model.
+const MODEL_INPUT: &str = "model";
+
 /// Monte Carlo mean and σ with 95 % intervals against PC, per σ_I, time and state.
 pub const TIME_DOMAIN_MC_VS_PC: TableId<TimeDomainRow> = TableId::new("ch6_time_domain_mc_vs_pc");
 /// Per σ_I: how often the PC moments fall in the Monte Carlo intervals.
@@ -138,7 +141,7 @@ impl Step for GenmavTurbulenceMc {
 
     fn inputs() -> Vec<InputSpec> {
         vec![InputSpec::artifact(
-            "model",
+            MODEL_INPUT,
             "the longitudinal model linear in turbulence intensity (linearize.model, Eq 6-40)",
         )]
     }
@@ -167,10 +170,10 @@ impl Step for GenmavTurbulenceMc {
         inputs: &Inputs,
         ctx: &StepContext,
     ) -> anyhow::Result<Outputs> {
-        let artifact: ModelArtifact = inputs.value("model")?;
+        let artifact: ModelArtifact = inputs.value(MODEL_INPUT)?;
         let model = &artifact.model;
         let source = inputs
-            .artifacts("model")
+            .artifacts(MODEL_INPUT)
             .first()
             .map_or_else(String::new, |a| a.reference.clone());
         check_params(p, model, &source)?;

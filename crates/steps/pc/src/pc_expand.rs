@@ -138,6 +138,9 @@ pub const AS_PUBLISHED: ConventionIds = ConventionIds {
     modes: TableId::new("ch6_pc_modes_as_published"),
 };
 
+/// The input slot that takes the Eq 6-40 model.
+pub const MODEL_INPUT: &str = "model";
+
 /// The model, the settings and the expanded systems, for the downstream steps.
 pub const EXPANSION: ValueId<PcExpansion> = ValueId::new("expansion");
 /// Fig 6-13: the expanded eigenvalues over the parametric loci.
@@ -184,7 +187,7 @@ impl Step for PcExpand {
 
     fn inputs() -> Vec<InputSpec> {
         vec![InputSpec::artifact(
-            "model",
+            MODEL_INPUT,
             "Eq 6-40: the model linear in the intensity deviation Ĩ (states u, w, q, theta)",
         )]
     }
@@ -204,7 +207,7 @@ impl Step for PcExpand {
 
     fn run(p: &PcExpandParams, inputs: &Inputs, _: &StepContext) -> anyhow::Result<Outputs> {
         let model: ModelArtifact = inputs
-            .value("model")
+            .value(MODEL_INPUT)
             .context("input `model`: expected the Eq 6-40 model artifact")?;
         let expansion = expand_model(p, model)?;
         let mut out = Outputs::new();

@@ -15,7 +15,7 @@ use crate::expansion::{
     VARIANCE_NOTE,
 };
 use crate::figures::positive;
-use crate::pc_expand::{PcExpand, EXPANSION};
+use crate::pc_expand::{PcExpand, EXPANSION, MODEL_INPUT};
 use crate::reference::{peak_std, ExactReference};
 use anyhow::Context;
 use mavpc_engine::bench::{median_seconds, BenchCase, Measurement};
@@ -602,7 +602,7 @@ fn bench_pc_compute(root: &Path) -> anyhow::Result<Vec<Measurement>> {
     let mut each = [0.0; 3];
     let total = median_seconds(3, || {
         let t0 = std::time::Instant::now();
-        let expanded = run_default::<PcExpand>("model", &model)?;
+        let expanded = run_default::<PcExpand>(MODEL_INPUT, &model)?;
         let expansion = match expanded.get(EXPANSION) {
             Some(mavpc_engine::Artifact::Value(v)) => v.clone(),
             _ => anyhow::bail!("pc_expand returned no `expansion` value"),
