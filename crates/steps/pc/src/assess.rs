@@ -3,8 +3,10 @@
 //! example system is not identified in the text; ours is the fifth-order
 //! expansion of Eq 6-40 (the GenMAV model of Chapter 6).
 
+use crate::pc_expand::EXPANSION;
+use crate::pc_simulate::{FIG_5_1, FIG_5_2, FIG_5_3, FIG_5_4, FIG_5_5, FIG_5_6, MONTE_CARLO_RUNS};
 use mavpc_published::PublishedEntry;
-use mavpc_render::tables::{format_significant, Cell};
+use mavpc_render::tables::format_significant;
 use mavpc_report::assess::{axis_notes, Assessment};
 use mavpc_report::comparison::Tolerance;
 use mavpc_report::context::Context;
@@ -17,21 +19,24 @@ in scale and shape.";
 pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
     let id = entry.id.as_str();
     Some(match id {
-        "table_5_1" => Assessment::new(&["expansion"]).note(
+        "table_5_1" => Assessment::new(&[EXPANSION.name()]).note(
             "A table of names (the Wiener–Askey correspondence), implemented rather than computed: the polychaos module \
 provides all four families — Hermite (Gaussian), Legendre (uniform), Jacobi (beta), Laguerre (gamma) — with Gauss \
 quadrature and exact triple products, chosen by pc_expand's `family` parameter (Hermite, as in the dissertation).",
         ),
         "prose_5_monte_carlo" => monte_carlo(ctx),
-        "prose_5_example_modes" => Assessment::new(&["fig_5_5", "fig_5_6"]).note(
+        "prose_5_example_modes" => Assessment::new(&[FIG_5_5.id(), FIG_5_6.id()]).note(
             "Mode labels of the unidentified example system. Our Figs 5-5 and 5-6 show the modes with the same numbers \
 (7 and 11, 3 and 6) of our expansion: phugoid modes for Fig 5-5, short-period modes for Fig 5-6.",
         ),
-        fig if fig.starts_with("fig_5_") => {
+        _ if [FIG_5_1, FIG_5_2, FIG_5_3, FIG_5_4, FIG_5_5, FIG_5_6]
+            .iter()
+            .any(|f| f.is(id)) =>
+        {
             let mut a = Assessment::new(&[id])
                 .note(EXAMPLE_SYSTEM)
                 .note(crate::assess_section_6_5::MODAL_SCALE);
-            if matches!(id, "fig_5_1" | "fig_5_2" | "fig_5_5") {
+            if [FIG_5_1, FIG_5_2, FIG_5_5].iter().any(|f| f.is(id)) {
                 a = a.note(
                     "The variance bounds are mean ± 3σ with Var = Σ_{k≥1} c_k²⟨φ_k²⟩ for the monic basis (E5.2).",
                 );
@@ -43,29 +48,21 @@ quadrature and exact triple products, chosen by pc_expand's `family` parameter (
     })
 }
 
-/// A number of the first row of our table `table`.
-fn first_row(ctx: &Context, table: &str, column: &str) -> Option<f64> {
-    let t = ctx.table(table)?;
-    let c = t.column_index(column)?;
-    match t.rows.first()?.get(c)? {
-        Cell::Number(x) => Some(*x),
-        _ => None,
-    }
-}
-
 /// Sec 5.4.2.3: 100 Monte Carlo runs against the mean ± 3σ bounds of Fig 5-2.
 fn monte_carlo(ctx: &Context) -> Assessment {
-    let table = "ch5_monte_carlo_runs";
+    let row = ctx.rows(&MONTE_CARLO_RUNS).into_iter().next();
+    let row = row.as_ref();
     // A Gaussian state lies inside mean ± 3σ with probability erf(3/√2).
     let gaussian_inside_pct = 100.0 * statrs::function::erf::erf(3.0 / std::f64::consts::SQRT_2);
-    let outside = first_row(ctx, table, "runs_outside_bounds");
-    let fraction = first_row(ctx, table, "fraction_of_samples_outside");
-    let mode = first_row(ctx, table, "mode");
-    Assessment::new(&[table, "fig_5_2"])
+    let runs = row.map(|r| r.runs as f64);
+    let outside = row.map(|r| r.runs_outside_bounds as f64);
+    let fraction = row.map(|r| r.fraction_of_samples_outside);
+    let mode = row.map(|r| r.mode);
+    Assessment::new(&[MONTE_CARLO_RUNS.id(), FIG_5_2.id()])
         .with(ctx.compare_values(
             "prose_5_monte_carlo",
             &[
-                ("monte_carlo_runs", first_row(ctx, table, "runs")),
+                ("monte_carlo_runs", runs),
                 ("runs_outside_bounds", outside),
             ],
             Tolerance::Absolute(0.0),
@@ -85,7 +82,7 @@ PC solution is a fixed random shape times one deterministic oscillation, so its 
 mean while each exact frozen run, at its own frequency, does not. The printed 3 of 100 is not a property such a modal \
 comparison has in general.",
             mode.map_or("–".into(), |m| format!("{m}")),
-            first_row(ctx, table, "runs").map_or("–".into(), |m| format!("{m}")),
+            runs.map_or("–".into(), |m| format!("{m}")),
             outside.map_or("–".into(), |m| format!("{m}")),
             fraction.map_or("–".into(), |f| format_significant(100.0 * f, 3)),
         ))

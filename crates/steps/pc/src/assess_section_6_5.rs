@@ -1,8 +1,17 @@
 //! Chapter 6, Section 6.5: how the published tables, figures and quoted values
 //! of the polynomial chaos expansion of Eq 6-40 are compared with ours.
 
+use crate::expansion::ExpansionSettings;
+use crate::modes::ModeRow;
+use crate::pc_convergence::{ExpansionSize, CONVERGENCE, FIG_6_11, FIG_6_12, MODAL_ORDER_PROFILE};
+use crate::pc_expand::{AS_PUBLISHED, EXPANSION, FIG_6_13, MODE_SHAPE_TABLES, STANDARD};
+use crate::pc_simulate::{
+    EnvelopeRow, EXAMPLE_ENVELOPES, EXAMPLE_SIMULATION, FIG_6_14, FIG_6_15, FIG_6_16, FIG_6_17,
+    FIG_6_18, FIG_6_19, FIG_6_20, FIG_6_21, WIDE_DISTRIBUTION_MODES,
+};
+use mavpc_engine::TableId;
 use mavpc_published::PublishedEntry;
-use mavpc_render::tables::{format_significant, Cell};
+use mavpc_render::tables::format_significant;
 use mavpc_report::assess::{
     figure, nearest_branch_deg, printed_cell, short, worst_absolute, Assessment,
 };
@@ -13,28 +22,32 @@ use mavpc_report::context::{Comparison, Context};
 /// Eq 6-40), if it has one.
 pub fn assess_section_6_5(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
     let id = entry.id.as_str();
+    if let Some(table) = STANDARD.mode_shapes.iter().position(|t| t.is(id)) {
+        return Some(mode_shapes(ctx, entry, table));
+    }
     Some(match id {
-        "eq_6_41" => Assessment::new(&["ch6_example_simulation", "fig_6_18"]).note(
+        "eq_6_41" => Assessment::new(&[EXAMPLE_SIMULATION.id(), FIG_6_18.id()]).note(
             "The initial condition is an input of the example simulation (pc_simulate's `initial_state`: u0 = 2 m/s, \
 w0 = 1 m/s, q0 = −0.2 rad/s, θ0 = 0.1 rad, every higher-order coefficient 0); its results are Figs 6-18 and 6-19.",
         ),
-        "table_6_1" | "table_6_2" | "table_6_3" | "table_6_4" => mode_shapes(ctx, entry),
-        "table_6_5" => theta_phases(ctx, entry),
+        _ if STANDARD.theta_phases.is(id) => theta_phases(ctx, entry),
         "prose_6_mode_shape_phases" => mode_shape_phases(ctx),
         "prose_6_pc_order" => pc_order(ctx),
         "prose_6_mode_numbering" => mode_numbering(ctx),
         "prose_6_table_6_5_phases" => table_6_5_prose(ctx),
         "prose_6_example_simulation" => example_simulation(ctx),
         "prose_6_distribution" => wide_distribution_counts(ctx),
-        "fig_6_11" | "fig_6_12" => modal_order_profile(ctx, entry),
-        "fig_6_13" => expanded_eigenvalues(ctx, entry),
-        "fig_6_18" | "fig_6_19" => example_figure(ctx, entry),
-        "fig_6_20" => figure(ctx, entry).not_reproducible(wide_distribution_reason(ctx)),
-        "fig_6_21" => figure(ctx, entry).note(MODAL_SCALE).not_reproducible(format!(
+        _ if FIG_6_11.is(id) || FIG_6_12.is(id) => modal_order_profile(ctx, entry),
+        _ if FIG_6_13.is(id) => expanded_eigenvalues(ctx, entry),
+        _ if FIG_6_18.is(id) || FIG_6_19.is(id) => example_figure(ctx, entry),
+        _ if FIG_6_20.is(id) => figure(ctx, entry).not_reproducible(wide_distribution_reason(ctx)),
+        _ if FIG_6_21.is(id) => figure(ctx, entry).note(MODAL_SCALE).not_reproducible(format!(
             "Fig 6-21 shows the \"five stable phugoid modes\" left after one pair of Fig 6-20 split; {}",
             wide_distribution_reason(ctx)
         )),
-        "fig_6_14" | "fig_6_15" | "fig_6_16" | "fig_6_17" => figure(ctx, entry).note(MODAL_SCALE),
+        _ if [FIG_6_14, FIG_6_15, FIG_6_16, FIG_6_17].iter().any(|f| f.is(id)) => {
+            figure(ctx, entry).note(MODAL_SCALE)
+        }
         _ => return None,
     })
 }
@@ -48,9 +61,10 @@ the printed axes reflect that scale, not a different mode shape.";
 /// modes in its eigen-solver's output order, ours by effective intensity; the
 /// pairing ranks the published modes by their printed |q/θ| (= |λ|, the modal
 /// frequency, which falls with intensity in both clusters) and takes ours in
-/// increasing order.
-fn mode_pairs(ctx: &Context, magnitude_table: &str) -> Vec<(usize, usize)> {
-    let Some(p) = ctx.published(magnitude_table) else {
+/// increasing order. `magnitudes` is Table 6-1 or 6-3 (the printed table has
+/// our table's id).
+fn mode_pairs(ctx: &Context, magnitudes: TableId) -> Vec<(usize, usize)> {
+    let Some(p) = ctx.published(magnitudes.id()) else {
         return Vec::new();
     };
     let Some(q) = p
@@ -92,32 +106,16 @@ paired by their printed |q/θ| = |λ| (the modal frequency): {}.",
 }
 
 /// The settings of our expansion (from `pc_expand.expansion`).
-struct ExpansionSettings {
-    mean_pct: f64,
-    std_pct: f64,
-    order: usize,
-    best_fit_mean_pct: f64,
-    best_fit_std_pct: f64,
-}
-
 fn expansion_settings(ctx: &Context) -> Option<ExpansionSettings> {
-    let s = ctx.value("expansion")?.get("settings")?;
-    let f = |k: &str| s.get(k).and_then(|v| v.as_f64());
-    Some(ExpansionSettings {
-        mean_pct: f("intensity_mean_pct")?,
-        std_pct: f("intensity_std_pct")?,
-        order: s.get("order")?.as_u64()? as usize,
-        best_fit_mean_pct: f("best_fit_mean_pct")?,
-        best_fit_std_pct: f("best_fit_std_pct")?,
-    })
+    ctx.decode(&EXPANSION).map(|e| e.settings)
 }
 
 fn describe_standard(s: Option<&ExpansionSettings>) -> String {
     match s {
         Some(s) => format!(
             "I ~ N({} %, {} %), Hermite order {}",
-            short(s.mean_pct),
-            short(s.std_pct),
+            short(s.intensity_mean_pct),
+            short(s.intensity_std_pct),
             s.order
         ),
         None => "I ~ N(3.5 %, 1 %)".into(),
@@ -129,26 +127,87 @@ fn describe_as_published(s: Option<&ExpansionSettings>) -> String {
         Some(s) => format!(
             "centred at Ĩ = {} % (I ≈ {} %) with σ = {} %",
             short(s.best_fit_mean_pct),
-            short(s.mean_pct + s.best_fit_mean_pct),
+            short(s.intensity_mean_pct + s.best_fit_mean_pct),
             short(s.best_fit_std_pct)
         ),
         None => "centred near 7 % with σ ≈ 0.7 %".into(),
     }
 }
 
-/// Tables 6-1…6-4: the parameterized column against ours, the expanded
-/// columns against our standard expansion and the as-published variant.
-fn mode_shapes(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+/// Tables 6-1…6-4 (`table` indexes [`MODE_SHAPE_TABLES`]): the
+/// parameterized column against ours, the expanded columns against our
+/// standard expansion and the as-published variant.
+fn mode_shapes(ctx: &Context, entry: &PublishedEntry, table: usize) -> Assessment {
+    let kind = MODE_SHAPE_TABLES[table];
+    let pairs = mode_pairs(ctx, STANDARD.mode_shape(kind.cluster, false));
+    let c = compare_mode_shapes(ctx, entry, table, &pairs);
+    let settings = expansion_settings(ctx);
+    let reason = format!(
+        "No standard (separable) Galerkin expansion of Eq 6-40 gives the printed expanded-system columns. Our standard \
+expansion ({}) differs from them by up to {}; the labelled as-published variant, {} (the 3.5 % counted twice and a spread \
+near the 1/√2 % of the physicists' Hermite weight), comes within {} ({} of {} values inside its stated accuracy). Even that \
+is not exact: in any separable expansion each mode is the parametric mode frozen at one real Gauss node, whereas solving \
+the printed modes for the intensity they represent gives different, complex intensities for their u and w columns, so the \
+published system was built in a way the text does not document.",
+        describe_standard(settings.as_ref()),
+        spread(kind.phases, &c.standard),
+        describe_as_published(settings.as_ref()),
+        spread(kind.phases, &c.variant),
+        c.variant.iter().filter(|c| c.within).count(),
+        c.variant.len(),
+    );
+    let own_spread = spread(kind.phases, &c.own);
+    let mut a = Assessment::new(&[
+        STANDARD.mode_shapes[table].id(),
+        AS_PUBLISHED.mode_shapes[table].id(),
+    ])
+    .not_reproducible(reason)
+    .note(format!(
+        "Parameterized column (Eq 6-40 at 3.5 %): {} of {} values round to the printed ones; the largest difference \
+is {own_spread}, from the Table 4-13 drift of the reconstructed data that our Eq 6-40 carries (see Eq 6-40).",
+        c.own.iter().filter(|c| c.within).count(),
+        c.own.len()
+    ))
+    .note(pairs_note(&pairs))
+    .note(
+        "Tolerances: the parameterized and standard columns half a unit of the last printed digit; the as-published \
+variant its accuracy as an approximation, 2 % (short-period magnitudes), 7 % (phugoid magnitudes), 2° (phases) and 5° \
+(phugoid α phase) — not a claim of reproduction.",
+    );
+    if !kind.phases && kind.cluster == 0 {
+        a = a.note(
+            "α = w/U0 with U0 = 13 m/s (Sec 4.2.2); the printed 0.9891 would need U0 ≈ 13.004 m/s, a sign of an \
+unrounded speed behind the printed tables.",
+        );
+    }
+    a.with(c.own).with(c.standard).with(c.variant)
+}
+
+/// One printed mode-shape table against ours.
+struct ModeShapeComparisons {
+    /// The parameterized column.
+    own: Vec<Comparison>,
+    /// The expanded columns against our standard expansion.
+    standard: Vec<Comparison>,
+    /// The expanded columns against the as-published variant.
+    variant: Vec<Comparison>,
+}
+
+/// Every printed value of Table 6-1…6-4 (`table`) against ours, the expanded
+/// modes paired by `pairs`.
+fn compare_mode_shapes(
+    ctx: &Context,
+    entry: &PublishedEntry,
+    table: usize,
+    pairs: &[(usize, usize)],
+) -> ModeShapeComparisons {
     let id = entry.id.as_str();
-    let phases = id == "table_6_2" || id == "table_6_4";
-    let phugoid = id == "table_6_3" || id == "table_6_4";
+    let kind = MODE_SHAPE_TABLES[table];
+    let (phases, phugoid) = (kind.phases, kind.cluster == 1);
     let suffix = if phases { "_deg" } else { "" };
-    let magnitude_table = if phugoid { "table_6_3" } else { "table_6_1" };
-    let as_published = format!("ch6_{id}_as_published");
-    let pairs = mode_pairs(ctx, magnitude_table);
     let parameterized = entry.columns.get(1).cloned().unwrap_or_default();
-    let value = |table: &str, state: &str, column: &str, printed: &str| {
-        let v = ctx.cell(table, "state", state, column);
+    let value = |ours: TableId, state: &str, column: &str, printed: &str| {
+        let v = ctx.cell(ours, "state", state, column);
         if phases {
             nearest_branch_deg(v, printed)
         } else {
@@ -162,6 +221,8 @@ fn mode_shapes(ctx: &Context, entry: &PublishedEntry) -> Assessment {
         (true, true) if state == "alpha" => Tolerance::Absolute(5.0),
         (true, _) => Tolerance::Absolute(2.0),
     };
+    let (standard_table, variant_table) =
+        (STANDARD.mode_shapes[table], AS_PUBLISHED.mode_shapes[table]);
     let (mut own, mut standard, mut variant) = (Vec::new(), Vec::new(), Vec::new());
     for row in &entry.rows {
         let Some(state) = row.first().and_then(|c| c.as_deref()) else {
@@ -172,11 +233,11 @@ fn mode_shapes(ctx: &Context, entry: &PublishedEntry) -> Assessment {
                 id,
                 &format!("{state}: parameterized"),
                 text,
-                value(id, state, &parameterized, text),
+                value(standard_table, state, &parameterized, text),
                 Tolerance::default(),
             ));
         }
-        for (k, m) in &pairs {
+        for (k, m) in pairs {
             let Some(text) = printed_cell(entry, state, &format!("expanded_mode_{k}{suffix}"))
             else {
                 continue;
@@ -186,73 +247,44 @@ fn mode_shapes(ctx: &Context, entry: &PublishedEntry) -> Assessment {
                 id,
                 &format!("{state}: mode {k}, standard (our mode {m})"),
                 text,
-                value(id, state, &ours, text),
+                value(standard_table, state, &ours, text),
                 Tolerance::default(),
             ));
             variant.extend(ctx.compare(
                 id,
                 &format!("{state}: mode {k}, as-published variant (our mode {m})"),
                 text,
-                value(&as_published, state, &ours, text),
+                value(variant_table, state, &ours, text),
                 variant_tolerance(state),
             ));
         }
     }
-    let settings = expansion_settings(ctx);
-    let spread = |c: &[Comparison]| -> String {
-        if phases {
-            let (alpha, rest): (Vec<&Comparison>, Vec<&Comparison>) =
-                c.iter().partition(|c| c.item.starts_with("alpha"));
-            format!(
-                "{}° in the u and q phases and {}° in the α phase",
-                short(worst_absolute(&rest)),
-                short(worst_absolute(&alpha))
-            )
-        } else {
-            let worst = c
-                .iter()
-                .map(|c| c.relative_difference)
-                .filter(|r| r.is_finite())
-                .fold(0.0, f64::max);
-            format!("{:.2} % in magnitude", 100.0 * worst)
-        }
-    };
-    let reason = format!(
-        "No standard (separable) Galerkin expansion of Eq 6-40 gives the printed expanded-system columns. Our standard \
-expansion ({}) differs from them by up to {}; the labelled as-published variant, {} (the 3.5 % counted twice and a spread \
-near the 1/√2 % of the physicists' Hermite weight), comes within {} ({} of {} values inside its stated accuracy). Even that \
-is not exact: in any separable expansion each mode is the parametric mode frozen at one real Gauss node, whereas solving \
-the printed modes for the intensity they represent gives different, complex intensities for their u and w columns, so the \
-published system was built in a way the text does not document.",
-        describe_standard(settings.as_ref()),
-        spread(&standard),
-        describe_as_published(settings.as_ref()),
-        spread(&variant),
-        variant.iter().filter(|c| c.within).count(),
-        variant.len(),
-    );
-    let own_spread = spread(&own);
-    let mut a = Assessment::new(&[id, as_published.as_str()])
-        .not_reproducible(reason)
-        .note(format!(
-            "Parameterized column (Eq 6-40 at 3.5 %): {} of {} values round to the printed ones; the largest difference \
-is {own_spread}, from the Table 4-13 drift of the reconstructed data that our Eq 6-40 carries (see Eq 6-40).",
-            own.iter().filter(|c| c.within).count(),
-            own.len()
-        ))
-        .note(pairs_note(&pairs))
-        .note(
-            "Tolerances: the parameterized and standard columns half a unit of the last printed digit; the as-published \
-variant its accuracy as an approximation, 2 % (short-period magnitudes), 7 % (phugoid magnitudes), 2° (phases) and 5° \
-(phugoid α phase) — not a claim of reproduction.",
-        );
-    if !phases && !phugoid {
-        a = a.note(
-            "α = w/U0 with U0 = 13 m/s (Sec 4.2.2); the printed 0.9891 would need U0 ≈ 13.004 m/s, a sign of an \
-unrounded speed behind the printed tables.",
-        );
+    ModeShapeComparisons {
+        own,
+        standard,
+        variant,
     }
-    a.with(own).with(standard).with(variant)
+}
+
+/// The largest difference among `c`: of the phases in degrees (u and q apart
+/// from α), or of the magnitudes in %.
+fn spread(phases: bool, c: &[Comparison]) -> String {
+    if phases {
+        let (alpha, rest): (Vec<&Comparison>, Vec<&Comparison>) =
+            c.iter().partition(|c| c.item.starts_with("alpha"));
+        format!(
+            "{}° in the u and q phases and {}° in the α phase",
+            short(worst_absolute(&rest)),
+            short(worst_absolute(&alpha))
+        )
+    } else {
+        let worst = c
+            .iter()
+            .map(|c| c.relative_difference)
+            .filter(|r| r.is_finite())
+            .fold(0.0, f64::max);
+        format!("{:.2} % in magnitude", 100.0 * worst)
+    }
 }
 
 /// "+" for a phase within 90° of 0, "−" otherwise.
@@ -271,7 +303,7 @@ fn sign_pattern(phases: &[Option<f64>]) -> String {
 /// Table 6-5: θ-coefficient phases of two phugoid modes.
 fn theta_phases(ctx: &Context, entry: &PublishedEntry) -> Assessment {
     let id = entry.id.as_str();
-    let pairs = mode_pairs(ctx, "table_6_3");
+    let pairs = mode_pairs(ctx, STANDARD.mode_shape(1, false));
     let states: Vec<&str> = entry
         .rows
         .iter()
@@ -297,12 +329,12 @@ fn theta_phases(ctx: &Context, entry: &PublishedEntry) -> Assessment {
             let Some(text) = printed_cell(entry, state, column) else {
                 continue;
             };
-            for (table, label) in [
-                (id, "standard"),
-                ("ch6_table_6_5_as_published", "as-published variant"),
+            for (table, label, is_standard) in [
+                (STANDARD.theta_phases, "standard", true),
+                (AS_PUBLISHED.theta_phases, "as-published variant", false),
             ] {
                 let ours = nearest_branch_deg(ctx.cell(table, "state", state, &ours_column), text);
-                if table == id {
+                if is_standard {
                     our_phases.push(ours);
                     if let Some(o) = ours {
                         off_axis = off_axis.max((o - 180.0 * (o / 180.0).round()).abs());
@@ -324,7 +356,7 @@ fn theta_phases(ctx: &Context, entry: &PublishedEntry) -> Assessment {
             sign_pattern(&our_phases)
         ));
     }
-    Assessment::new(&[id, "ch6_table_6_5_as_published"])
+    Assessment::new(&[STANDARD.theta_phases.id(), AS_PUBLISHED.theta_phases.id()])
         .with(comparisons)
         .not_reproducible(format!(
             "In any separable expansion θ_k/θ_0 = φ_k(node)/⟨φ_k²⟩ is real, so every phase is exactly 0° or 180° (ours, both \
@@ -340,57 +372,41 @@ light-tailed weights (Legendre) but never for a Gaussian germ.",
 
 /// Sec 6.3.2's qualitative phase statements, with our numbers.
 fn mode_shape_phases(ctx: &Context) -> Assessment {
-    let get = |table: &str, state: &str, column: &str| {
+    let (short_period, phugoid) = (STANDARD.mode_shape(0, true), STANDARD.mode_shape(1, true));
+    let get = |table: TableId, state: &str, column: &str| {
         ctx.cell(table, "state", state, column)
             .map_or("–".into(), |v| format!("{v:.1}°"))
     };
-    Assessment::new(&["table_6_2", "table_6_4"]).note(format!(
+    Assessment::new(&[short_period.id(), phugoid.id()]).note(format!(
         "Qualitative bounds, listed with our values at 3.5 % (Tables 6-2 and 6-4): short-period q leads θ by {} (\"just over \
 90°\"), short-period u by {} (\"closer to 180°\"); phugoid q by {} and u by {} (\"about 90°\").",
-        get("table_6_2", "q", "parameterized_short_period_deg"),
-        get("table_6_2", "u", "parameterized_short_period_deg"),
-        get("table_6_4", "q", "parameterized_phugoid_deg"),
-        get("table_6_4", "u", "parameterized_phugoid_deg"),
+        get(short_period, "q", "parameterized_short_period_deg"),
+        get(short_period, "u", "parameterized_short_period_deg"),
+        get(phugoid, "q", "parameterized_phugoid_deg"),
+        get(phugoid, "u", "parameterized_phugoid_deg"),
     ))
 }
 
-/// Our expanded modes: (number, cluster, eigenvalue real part, imaginary part).
-fn expanded_modes(ctx: &Context, table: &str) -> Vec<(usize, String, f64, f64)> {
-    let Some(t) = ctx.table(table) else {
-        return Vec::new();
-    };
-    let index = |c: &str| t.column_index(c);
-    let (Some(mode), Some(cluster), Some(re), Some(im)) = (
-        index("mode"),
-        index("cluster"),
-        index("eigenvalue_real_per_s"),
-        index("eigenvalue_imag_rad_s"),
-    ) else {
-        return Vec::new();
-    };
-    t.rows
-        .iter()
-        .filter_map(|r| match (&r[mode], &r[cluster], &r[re], &r[im]) {
-            (Cell::Number(n), Cell::Text(c), Cell::Number(x), Cell::Number(y)) => {
-                Some((*n as usize, c.clone(), *x, *y))
-            }
-            _ => None,
-        })
+/// The expanded modes of our mode list `table` (not the parameterized ones).
+fn expanded_modes(ctx: &Context, table: &TableId<ModeRow>) -> Vec<ModeRow> {
+    ctx.rows(table)
+        .into_iter()
+        .filter(|m| m.mode.is_some())
         .collect()
 }
 
 /// The expansion order behind our fifth-order tables: 2(p + 1) modes.
 fn expansion_order(ctx: &Context) -> Option<usize> {
-    let n = expanded_modes(ctx, "ch6_pc_modes").len();
+    let n = expanded_modes(ctx, &STANDARD.modes).len();
     (n >= 2).then(|| n / 2 - 1)
 }
 
-/// The range of the modes' numbers in `cluster` and how many there are.
-fn cluster_numbers(modes: &[(usize, String, f64, f64)], cluster: &str) -> Vec<usize> {
+/// The numbers of the modes in `cluster`.
+fn cluster_numbers(modes: &[ModeRow], cluster: &str) -> Vec<usize> {
     modes
         .iter()
-        .filter(|m| m.1 == cluster)
-        .map(|m| m.0)
+        .filter(|m| m.cluster == cluster)
+        .filter_map(|m| m.mode)
         .collect()
 }
 
@@ -405,13 +421,13 @@ fn extreme(values: &[usize], max: bool) -> Option<f64> {
 
 /// Sec 6.5.2/6.5.4: modes 1–6 short period, 7–12 phugoid, θ0 the 19th state.
 fn mode_numbering(ctx: &Context) -> Assessment {
-    let modes = expanded_modes(ctx, "ch6_pc_modes");
+    let modes = expanded_modes(ctx, &STANDARD.modes);
     let sp = cluster_numbers(&modes, "short_period");
     let ph = cluster_numbers(&modes, "phugoid");
     // State-major ordering (u_0…u_p, w_0…w_p, q_0…q_p, θ_0…θ_p): θ_k is state 3(p + 1) + k + 1.
     let theta = |k: usize| expansion_order(ctx).map(|p| (3 * (p + 1) + k + 1) as f64);
     let p = expansion_order(ctx);
-    Assessment::new(&["ch6_pc_modes"])
+    Assessment::new(&[STANDARD.modes.id()])
         .with(ctx.compare_values(
             "prose_6_mode_numbering",
             &[
@@ -436,30 +452,30 @@ by its eigen-solver's output order (see Tables 6-1…6-4 for the pairing).",
 
 /// Sec 6.5.1: orders and sizes, and the "declines once the order passes four" claim.
 fn pc_order(ctx: &Context) -> Assessment {
-    let states = |order: &str| ctx.cell("ch6_pc_convergence", "order", order, "expanded_states");
-    let max_order = ctx.table("ch6_pc_convergence").and_then(|t| {
-        let c = t.column_index("order")?;
-        t.rows
+    let sizes: Vec<ExpansionSize> = ctx
+        .table(CONVERGENCE)
+        .and_then(|t| t.rows().ok())
+        .unwrap_or_default();
+    let states = |order: usize| {
+        sizes
             .iter()
-            .filter_map(|r| match r[c] {
-                Cell::Number(x) => Some(x),
-                _ => None,
-            })
-            .reduce(f64::max)
-    });
+            .find(|s| s.order == order)
+            .map(|s| s.expanded_states as f64)
+    };
+    let max_order = sizes.iter().map(|s| s.order as f64).reduce(f64::max);
     let profile = order_profile(ctx, 9, "standard_monic");
     let peak = profile
         .iter()
         .enumerate()
         .max_by(|a, b| a.1.total_cmp(b.1))
         .map(|(k, _)| k as f64);
-    Assessment::new(&["ch6_pc_convergence", "ch6_pc_modal_order_profile", "ch6_pc_modes"])
+    Assessment::new(&[CONVERGENCE.id(), MODAL_ORDER_PROFILE.id(), STANDARD.modes.id()])
         .with(ctx.compare_values(
             "prose_6_pc_order",
             &[
                 ("convergence_check_order", max_order),
-                ("convergence_check_states", states("9")),
-                ("states_per_physical_state", states("9").map(|n| n / 4.0)),
+                ("convergence_check_states", states(9)),
+                ("states_per_physical_state", states(9).map(|n| n / 4.0)),
                 ("analysis_order", expansion_order(ctx).map(|p| p as f64)),
                 ("decline_after_order", peak),
             ],
@@ -483,7 +499,7 @@ fn order_profile(ctx: &Context, order: usize, variant: &str) -> Vec<f64> {
     (0..=order)
         .map_while(|k| {
             ctx.cell(
-                "ch6_pc_modal_order_profile",
+                MODAL_ORDER_PROFILE,
                 "polynomial_order",
                 &k.to_string(),
                 &column,
@@ -502,7 +518,7 @@ fn list(values: &[f64]) -> String {
 
 /// Figs 6-11 / 6-12: average relative magnitude of the modal components per order.
 fn modal_order_profile(ctx: &Context, entry: &PublishedEntry) -> Assessment {
-    let order = if entry.id == "fig_6_11" { 9 } else { 5 };
+    let order = if FIG_6_11.is(&entry.id) { 9 } else { 5 };
     let monic = order_profile(ctx, order, "standard_monic");
     let orthonormal = order_profile(ctx, order, "standard_orthonormal");
     let peak = monic
@@ -512,8 +528,8 @@ fn modal_order_profile(ctx: &Context, entry: &PublishedEntry) -> Assessment {
         .map_or(0, |(k, _)| k);
     let mut a = figure(ctx, entry);
     a.ours.extend([
-        "ch6_pc_modal_order_profile".to_owned(),
-        "ch6_pc_convergence".to_owned(),
+        MODAL_ORDER_PROFILE.id().to_owned(),
+        CONVERGENCE.id().to_owned(),
     ]);
     a.not_reproducible(format!(
         "The quantity (mean |component| of the unit-norm eigenvectors per polynomial order) depends on the basis scaling, \
@@ -528,9 +544,14 @@ high-order reference).",
 }
 
 /// Real parts of the short-period and phugoid eigenvalues implied by the
-/// printed tables: λ = q0/θ0 = |q/θ|·e^{i·phase}.
-fn implied_real_parts(ctx: &Context, magnitudes: &str, phases: &str) -> Vec<f64> {
-    let (Some(m), Some(p)) = (ctx.published(magnitudes), ctx.published(phases)) else {
+/// printed Tables 6-1/6-2 (`cluster` 0) or 6-3/6-4 (1): λ = q0/θ0 =
+/// |q/θ|·e^{i·phase}.
+fn implied_real_parts(ctx: &Context, cluster: usize) -> Vec<f64> {
+    let (magnitudes, phases) = (
+        STANDARD.mode_shape(cluster, false),
+        STANDARD.mode_shape(cluster, true),
+    );
+    let (Some(m), Some(p)) = (ctx.published(magnitudes.id()), ctx.published(phases.id())) else {
         return Vec::new();
     };
     m.columns
@@ -558,11 +579,11 @@ fn span(values: &[f64]) -> String {
     }
 }
 
-fn real_parts(ctx: &Context, table: &str, cluster: &str) -> Vec<f64> {
+fn real_parts(ctx: &Context, table: &TableId<ModeRow>, cluster: &str) -> Vec<f64> {
     expanded_modes(ctx, table)
         .into_iter()
-        .filter(|m| m.1 == cluster)
-        .map(|m| m.2)
+        .filter(|m| m.cluster == cluster)
+        .map(|m| m.eigenvalue_real_per_s)
         .collect()
 }
 
@@ -574,12 +595,12 @@ fn expanded_eigenvalues(ctx: &Context, entry: &PublishedEntry) -> Assessment {
             "Expanded real parts — short period: implied by the printed Tables 6-1/6-2 (λ = q0/θ0) {}, ours standard {}, \
 as-published variant {}; phugoid: implied by Tables 6-3/6-4 {}, ours standard {}, as-published {}. The published expanded \
 system sits where the variant {} puts it, not where {} does.",
-            span(&implied_real_parts(ctx, "table_6_1", "table_6_2")),
-            span(&real_parts(ctx, "ch6_pc_modes", "short_period")),
-            span(&real_parts(ctx, "ch6_pc_modes_as_published", "short_period")),
-            span(&implied_real_parts(ctx, "table_6_3", "table_6_4")),
-            span(&real_parts(ctx, "ch6_pc_modes", "phugoid")),
-            span(&real_parts(ctx, "ch6_pc_modes_as_published", "phugoid")),
+            span(&implied_real_parts(ctx, 0)),
+            span(&real_parts(ctx, &STANDARD.modes, "short_period")),
+            span(&real_parts(ctx, &AS_PUBLISHED.modes, "short_period")),
+            span(&implied_real_parts(ctx, 1)),
+            span(&real_parts(ctx, &STANDARD.modes, "phugoid")),
+            span(&real_parts(ctx, &AS_PUBLISHED.modes, "phugoid")),
             describe_as_published(settings.as_ref()),
             describe_standard(settings.as_ref()),
         ))
@@ -591,33 +612,33 @@ eigenvalues are the parametric ones at the Gauss nodes, so they lie on the param
 
 /// Figs 6-18 / 6-19 with the envelope evidence for the shifted convention.
 fn example_figure(ctx: &Context, entry: &PublishedEntry) -> Assessment {
-    let window = if entry.id == "fig_6_18" { "100" } else { "4" };
-    let get = |convention: &str, column: &str| {
-        ctx.cell_where(
-            "ch6_example_envelopes",
-            &[("convention", convention), ("window_s", window)],
-            column,
-        )
-        .map_or("–".into(), |v| format_significant(v, 3))
+    let long = FIG_6_18.is(&entry.id);
+    let window = if long { 100.0 } else { 4.0 };
+    let envelopes = ctx.rows(&EXAMPLE_ENVELOPES);
+    let get = |convention: &str, value: fn(&EnvelopeRow) -> f64| {
+        envelopes
+            .iter()
+            .find(|r| r.convention == convention && r.window_s == window)
+            .map_or("–".into(), |r| format_significant(value(r), 3))
     };
     let mut a = figure(ctx, entry);
-    a.ours.push("ch6_example_envelopes".into());
+    a.ours.push(EXAMPLE_ENVELOPES.id().into());
     a.note(format!(
         "Both conventions are drawn. Envelopes over 0–{window} s (mean ± 3σ, σ with the basis norms, E5.2): q up to {} \
 deg/s (standard) and {} (as-published); θ down to {} deg (standard) and {} (as-published). The printed q axis ends at 30 \
 and the θ axis at {}: the axes fit the as-published (shifted) convention and not the standard one.",
-        get("standard", "q_max_deg_s"),
-        get("as_published_best_fit", "q_max_deg_s"),
-        get("standard", "theta_min_deg"),
-        get("as_published_best_fit", "theta_min_deg"),
-        if window == "4" { "−5" } else { "−10" },
+        get("standard", |r| r.q_max_deg_s),
+        get("as_published_best_fit", |r| r.q_max_deg_s),
+        get("standard", |r| r.theta_min_deg),
+        get("as_published_best_fit", |r| r.theta_min_deg),
+        if long { "−10" } else { "−5" },
     ))
 }
 
 /// Sec 6.5.7 counts: one phugoid pair split, five stable phugoid modes.
 fn wide_distribution_counts(ctx: &Context) -> Assessment {
     let (split, stable) = wide_phugoid_counts(ctx);
-    Assessment::new(&["ch6_wide_distribution_modes"])
+    Assessment::new(&[WIDE_DISTRIBUTION_MODES.id()])
         .with(ctx.compare_values(
             "prose_6_distribution",
             &[
@@ -633,15 +654,18 @@ fn wide_distribution_counts(ctx: &Context) -> Assessment {
 /// (phugoid pairs on the real axis, stable oscillatory phugoid modes) of our
 /// σ = 2 % expansion.
 fn wide_phugoid_counts(ctx: &Context) -> (Option<f64>, Option<f64>) {
-    let modes = expanded_modes(ctx, "ch6_wide_distribution_modes");
+    let modes = expanded_modes(ctx, &WIDE_DISTRIBUTION_MODES);
     if modes.is_empty() {
         return (None, None);
     }
-    let phugoid: Vec<_> = modes.iter().filter(|m| m.1 == "phugoid").collect();
-    let real = phugoid.iter().filter(|m| m.3.abs() < 1e-9).count();
+    let phugoid: Vec<_> = modes.iter().filter(|m| m.cluster == "phugoid").collect();
+    let real = phugoid
+        .iter()
+        .filter(|m| m.eigenvalue_imag_rad_s.abs() < 1e-9)
+        .count();
     let stable = phugoid
         .iter()
-        .filter(|m| m.3.abs() >= 1e-9 && m.2 < 0.0)
+        .filter(|m| m.eigenvalue_imag_rad_s.abs() >= 1e-9 && m.eigenvalue_real_per_s < 0.0)
         .count();
     (Some(real as f64), Some(stable as f64))
 }
@@ -653,19 +677,24 @@ fn wide_distribution_reason(ctx: &Context) -> String {
 −4.5 … −3. Our standard expansion with σ = 2 % has short-period real parts {} and {} phugoid pairs on the real axis. In \
 the separable picture both requirements together need Gauss nodes spanning about 0.9 … 12 % (centre ≈ 6 %, Hermite scale \
 ≈ 1.7 %), which contradicts the σ = 1 % tables under any spread proportional to σ; no convention examined meets both.",
-        span(&real_parts(ctx, "ch6_wide_distribution_modes", "short_period")),
+        span(&real_parts(ctx, &WIDE_DISTRIBUTION_MODES, "short_period")),
         split.map_or("–".into(), |n| format!("{n}")),
     )
 }
 
 /// Sec 6.5.5 prose about the Table 6-5 phases.
 fn table_6_5_prose(ctx: &Context) -> Assessment {
-    let pairs = mode_pairs(ctx, "table_6_3");
+    let pairs = mode_pairs(ctx, STANDARD.mode_shape(1, false));
     let ours = pairs.iter().find(|p| p.0 == 11).and_then(|(_, m)| {
-        let v = ctx.cell("table_6_5", "state", "theta_3", &format!("mode_{m}_deg"));
+        let v = ctx.cell(
+            STANDARD.theta_phases,
+            "state",
+            "theta_3",
+            &format!("mode_{m}_deg"),
+        );
         nearest_branch_deg(v, "145")
     });
-    Assessment::new(&["table_6_5"])
+    Assessment::new(&[STANDARD.theta_phases.id()])
         .with(ctx.compare_values(
             "prose_6_table_6_5_phases",
             &[("mode_11_theta3_phase_deg", ours)],
@@ -679,8 +708,8 @@ exactly for ours), and the 145° of θ3 in mode 11 cannot occur (see Table 6-5).
 
 /// Sec 6.5.6: "a settling time of around one second".
 fn example_simulation(ctx: &Context) -> Assessment {
-    let settling = expanded_modes_parameterized_real(ctx).map(|re| 4.0 / re.abs());
-    Assessment::new(&["ch6_pc_modes", "fig_6_19"])
+    let settling = parameterized_short_period_real(ctx).map(|re| 4.0 / re.abs());
+    Assessment::new(&[STANDARD.modes.id(), FIG_6_19.id()])
         .with(ctx.compare_values(
             "prose_6_example_simulation",
             &[("short_period_settling_time_s", settling)],
@@ -693,10 +722,9 @@ spans the 0–4 s of the printed tick labels (the text says three seconds).",
 }
 
 /// Real part of the parameterized short-period eigenvalue at the nominal intensity.
-fn expanded_modes_parameterized_real(ctx: &Context) -> Option<f64> {
-    ctx.cell_where(
-        "ch6_pc_modes",
-        &[("system", "parameterized"), ("cluster", "short_period")],
-        "eigenvalue_real_per_s",
-    )
+fn parameterized_short_period_real(ctx: &Context) -> Option<f64> {
+    ctx.rows(&STANDARD.modes)
+        .iter()
+        .find(|r| r.system == "parameterized" && r.cluster == "short_period")
+        .map(|r| r.eigenvalue_real_per_s)
 }
