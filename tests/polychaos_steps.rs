@@ -11,6 +11,10 @@ use mavpc_engine::{
     StepContext,
 };
 use mavpc_numerics::linsys::{eigen, Complex};
+use mavpc_steps_pc::pc_convergence::{COEFFICIENT_ENERGY, CONVERGENCE, MODAL_ORDER_PROFILE};
+use mavpc_steps_pc::pc_expand::{ConventionIds, AS_PUBLISHED, STANDARD};
+use mavpc_steps_pc::pc_monte_carlo::{PC_MONTE_CARLO, PC_MONTE_CARLO_BY_ORDER};
+use mavpc_steps_pc::pc_simulate::{EXAMPLE_ENVELOPES, EXAMPLE_SIMULATION, WIDE_DISTRIBUTION_MODES};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -193,7 +197,7 @@ fn shape(v: &nalgebra::DVector<Complex>) -> [(f64, f64); 3] {
 
 #[test]
 fn expanded_eigenvalues_are_the_frozen_eigenvalues_at_the_hermite_nodes() {
-    let modes = Csv::read("ch6_pc_modes");
+    let modes = Csv::read(STANDARD.modes.id());
     let expanded = modes.rows_where("system", "expanded");
     assert_eq!(expanded.len(), 12);
     let nodes = he6_roots();
@@ -234,12 +238,13 @@ fn expanded_eigenvalues_are_the_frozen_eigenvalues_at_the_hermite_nodes() {
 #[test]
 fn mode_shape_tables_are_the_frozen_mode_shapes_at_the_nodes() {
     let nodes = he6_roots();
-    for (id, cluster, phases, first_mode) in [
-        ("table_6_1", 0, false, 1),
-        ("table_6_2", 0, true, 1),
-        ("table_6_3", 1, false, 7),
-        ("table_6_4", 1, true, 7),
+    for (table, cluster, phases, first_mode) in [
+        (STANDARD.mode_shapes[0], 0, false, 1),
+        (STANDARD.mode_shapes[1], 0, true, 1),
+        (STANDARD.mode_shapes[2], 1, false, 7),
+        (STANDARD.mode_shapes[3], 1, true, 7),
     ] {
+        let id = table.id();
         let t = Csv::read(id);
         let suffix = if phases { "_deg" } else { "" };
         let parameterized = shape(&frozen_modes(0.0)[cluster].vector);
@@ -265,7 +270,10 @@ fn mode_shape_tables_are_the_frozen_mode_shapes_at_the_nodes() {
     // Analysis notes §5(a): the short-period mode at the node +3.324 has
     // |u| 2.389, |α| 0.9827, |q| 13.75, phases 178.7, 9.505, 108.0 (printed
     // Eq 6-40; the unrounded coefficients stay within 0.3 %).
-    let (m, p) = (Csv::read("table_6_1"), Csv::read("table_6_2"));
+    let (m, p) = (
+        Csv::read(STANDARD.mode_shapes[0].id()),
+        Csv::read(STANDARD.mode_shapes[1].id()),
+    );
     for (row, (mag, phase)) in [(2.389, 178.7), (0.9827, 9.505), (13.75, 108.0)]
         .iter()
         .enumerate()
@@ -277,7 +285,7 @@ fn mode_shape_tables_are_the_frozen_mode_shapes_at_the_nodes() {
 
 #[test]
 fn table_6_5_phases_are_zero_or_180_degrees_for_the_standard_expansion() {
-    let t = Csv::read("table_6_5");
+    let t = Csv::read(STANDARD.theta_phases.id());
     assert_eq!(t.rows.len(), 6);
     for row in 0..6 {
         for col in ["mode_10_deg", "mode_11_deg"] {
@@ -349,21 +357,10 @@ fn published_modes(cluster: usize) -> Vec<PublishedMode> {
 
 /// Worst relative magnitude error, worst phase error (u, q) and α phase
 /// error of our modes matched to the published ones by nearest eigenvalue.
-fn deviation_from_publication(suffix: &str, cluster: usize) -> (f64, f64, f64) {
-    let modes = Csv::read(&format!("ch6_pc_modes{suffix}"));
-    let (mag_id, phase_id) = if cluster == 0 {
-        ("table_6_1", "table_6_2")
-    } else {
-        ("table_6_3", "table_6_4")
-    };
-    let mags = Csv::read(&format!(
-        "{}{mag_id}{suffix}",
-        if suffix.is_empty() { "" } else { "ch6_" }
-    ));
-    let phases = Csv::read(&format!(
-        "{}{phase_id}{suffix}",
-        if suffix.is_empty() { "" } else { "ch6_" }
-    ));
+fn deviation_from_publication(ids: &ConventionIds, cluster: usize) -> (f64, f64, f64) {
+    let modes = Csv::read(ids.modes.id());
+    let mags = Csv::read(ids.mode_shape(cluster, false).id());
+    let phases = Csv::read(ids.mode_shape(cluster, true).id());
     let ours: Vec<(f64, Complex)> = modes
         .rows_where("system", "expanded")
         .into_iter()
@@ -407,24 +404,24 @@ fn deviation_from_publication(suffix: &str, cluster: usize) -> (f64, f64, f64) {
 fn as_published_variant_meets_the_notes_tolerances_and_the_standard_does_not() {
     // Analysis notes §5(b): magnitudes 2 % (SP) and 7 % (PH), phases 2°
     // (α phugoid 5°); the best fit reaches 1.3 %, 1.5 %, 1.5°, 4.0°.
-    let (sp_mag, sp_phase, sp_alpha) = deviation_from_publication("_as_published", 0);
+    let (sp_mag, sp_phase, sp_alpha) = deviation_from_publication(&AS_PUBLISHED, 0);
     assert!(
         sp_mag < 0.02 && sp_phase < 2.0 && sp_alpha < 2.0,
         "{sp_mag} {sp_phase} {sp_alpha}"
     );
-    let (ph_mag, ph_phase, ph_alpha) = deviation_from_publication("_as_published", 1);
+    let (ph_mag, ph_phase, ph_alpha) = deviation_from_publication(&AS_PUBLISHED, 1);
     assert!(
         ph_mag < 0.07 && ph_phase < 2.0 && ph_alpha < 5.0,
         "{ph_mag} {ph_phase} {ph_alpha}"
     );
     // The standard expansion misses: phugoid magnitudes by tens of %.
-    let (std_mag, _, std_alpha) = deviation_from_publication("", 1);
+    let (std_mag, _, std_alpha) = deviation_from_publication(&STANDARD, 1);
     assert!(std_mag > 0.3 && std_alpha > 10.0, "{std_mag} {std_alpha}");
 }
 
 #[test]
 fn modal_order_profile_is_the_notes_quantity_and_flat_when_orthonormal() {
-    let t = Csv::read("ch6_pc_modal_order_profile");
+    let t = Csv::read(MODAL_ORDER_PROFILE.id());
     // Analysis notes §1 (printed Eq 6-40, 3 decimals).
     let cases = [
         (
@@ -458,7 +455,7 @@ fn modal_order_profile_is_the_notes_quantity_and_flat_when_orthonormal() {
 
 #[test]
 fn moment_errors_fall_with_the_order_and_the_variance_concentrates_in_low_orders() {
-    let t = Csv::read("ch6_pc_convergence");
+    let t = Csv::read(CONVERGENCE.id());
     let error = |row: usize| {
         t.num(row, "max_mean_error_over_peak_std")
             .max(t.num(row, "max_std_error_over_peak_std"))
@@ -468,7 +465,7 @@ fn moment_errors_fall_with_the_order_and_the_variance_concentrates_in_low_orders
         assert!(error(row + 2) < error(row) / 4.0, "order {}", row + 1);
     }
     assert!(error(8) < 1e-4, "{}", error(8));
-    let energy = Csv::read("ch6_pc_coefficient_energy");
+    let energy = Csv::read(COEFFICIENT_ENERGY.id());
     for state in ["u", "w", "q", "theta"] {
         let col = format!("{state}_variance_share");
         let total: f64 = (0..9).map(|r| energy.num(r, &col)).sum();
@@ -479,13 +476,13 @@ fn moment_errors_fall_with_the_order_and_the_variance_concentrates_in_low_orders
 
 #[test]
 fn pc_mean_and_sigma_lie_inside_the_monte_carlo_intervals() {
-    let t = Csv::read("ch6_pc_monte_carlo");
+    let t = Csv::read(PC_MONTE_CARLO.id());
     assert_eq!(t.rows.len(), 4 * 8);
     for r in 0..t.rows.len() {
         assert_eq!(t.text(r, "pc_mean_inside_interval"), "1", "row {r}");
         assert_eq!(t.text(r, "pc_std_inside_interval"), "1", "row {r}");
     }
-    let by_order = Csv::read("ch6_pc_monte_carlo_by_order");
+    let by_order = Csv::read(PC_MONTE_CARLO_BY_ORDER.id());
     // Order 5 inside everywhere at the 99.99 % level; order 1 is told apart.
     assert!(by_order.num(4, "fraction_inside_intervals") > 0.999);
     assert!(by_order.num(0, "max_std_deviation_in_half_widths") > 1.0);
@@ -500,7 +497,7 @@ fn pc_mean_and_sigma_lie_inside_the_monte_carlo_intervals() {
 
 #[test]
 fn example_simulation_reproduces_the_notes_and_the_axis_argument() {
-    let t = Csv::read("ch6_example_simulation");
+    let t = Csv::read(EXAMPLE_SIMULATION.id());
     let standard = t.rows_where("convention", "standard");
     // Analysis notes §4(a), standard convention, printed Eq 6-40: mean and
     // 3σ of u, α, q, θ at 1 s and 10 s. The unrounded coefficients change
@@ -547,7 +544,7 @@ fn example_simulation_reproduces_the_notes_and_the_axis_argument() {
     }
     // The axis argument: Fig 6-18's q axis (to 30 deg/s) and Fig 6-19's θ
     // axis (down to −5 deg) contain the best-fit envelopes, not the standard.
-    let e = Csv::read("ch6_example_envelopes");
+    let e = Csv::read(EXAMPLE_ENVELOPES.id());
     let row = |conv: &str, window: f64| {
         *e.rows_where("convention", conv)
             .iter()
@@ -564,7 +561,7 @@ fn example_simulation_reproduces_the_notes_and_the_axis_argument() {
 fn the_wider_distribution_keeps_every_phugoid_pair_oscillatory() {
     // Analysis notes §5(a): σ = 2 % gives short-period real parts
     // −5.351…−3.881, phugoid −0.224…−0.044, no real pair.
-    let t = Csv::read("ch6_wide_distribution_modes");
+    let t = Csv::read(WIDE_DISTRIBUTION_MODES.id());
     let expanded = t.rows_where("system", "expanded");
     let real = |cluster: &str| -> Vec<f64> {
         expanded

@@ -8,12 +8,12 @@ mod assess_section_6_5;
 mod channels;
 pub mod expansion;
 mod figures;
-mod genmav_turbulence_mc;
+pub mod genmav_turbulence_mc;
 mod modes;
-mod pc_convergence;
-mod pc_expand;
-mod pc_monte_carlo;
-mod pc_simulate;
+pub mod pc_convergence;
+pub mod pc_expand;
+pub mod pc_monte_carlo;
+pub mod pc_simulate;
 mod reference;
 
 pub use assess::assess as assess_chapter_5;
