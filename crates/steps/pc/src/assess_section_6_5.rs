@@ -2,7 +2,7 @@
 //! of the polynomial chaos expansion of Eq 6-40 are compared with ours.
 
 use crate::expansion::ExpansionSettings;
-use crate::modes::ModeRow;
+use crate::modes::{ModeRow, PHUGOID, SHORT_PERIOD};
 use crate::pc_convergence::{ExpansionSize, CONVERGENCE, FIG_6_11, FIG_6_12, MODAL_ORDER_PROFILE};
 use crate::pc_expand::{AS_PUBLISHED, EXPANSION, FIG_6_13, MODE_SHAPE_TABLES, STANDARD};
 use crate::pc_simulate::{
@@ -174,7 +174,7 @@ is {own_spread}, from the Table 4-13 drift of the reconstructed data that our Eq
 variant its accuracy as an approximation, 2 % (short-period magnitudes), 7 % (phugoid magnitudes), 2° (phases) and 5° \
 (phugoid α phase) — not a claim of reproduction.",
     );
-    if !kind.phases && kind.cluster == 0 {
+    if !kind.phases && kind.cluster == SHORT_PERIOD {
         a = a.note(
             "α = w/U0 with U0 = 13 m/s (Sec 4.2.2); the printed 0.9891 would need U0 ≈ 13.004 m/s, a sign of an \
 unrounded speed behind the printed tables.",
@@ -203,7 +203,7 @@ fn compare_mode_shapes(
 ) -> ModeShapeComparisons {
     let id = entry.id.as_str();
     let kind = MODE_SHAPE_TABLES[table];
-    let (phases, phugoid) = (kind.phases, kind.cluster == 1);
+    let (phases, phugoid) = (kind.phases, kind.cluster == PHUGOID);
     let suffix = if phases { "_deg" } else { "" };
     let parameterized = entry.columns.get(1).cloned().unwrap_or_default();
     let value = |ours: TableId, state: &str, column: &str, printed: &str| {
@@ -303,7 +303,7 @@ fn sign_pattern(phases: &[Option<f64>]) -> String {
 /// Table 6-5: θ-coefficient phases of two phugoid modes.
 fn theta_phases(ctx: &Context, entry: &PublishedEntry) -> Assessment {
     let id = entry.id.as_str();
-    let pairs = mode_pairs(ctx, STANDARD.mode_shape(1, false));
+    let pairs = mode_pairs(ctx, STANDARD.mode_shape(PHUGOID, false));
     let states: Vec<&str> = entry
         .rows
         .iter()
@@ -372,7 +372,10 @@ light-tailed weights (Legendre) but never for a Gaussian germ.",
 
 /// Sec 6.3.2's qualitative phase statements, with our numbers.
 fn mode_shape_phases(ctx: &Context) -> Assessment {
-    let (short_period, phugoid) = (STANDARD.mode_shape(0, true), STANDARD.mode_shape(1, true));
+    let (short_period, phugoid) = (
+        STANDARD.mode_shape(SHORT_PERIOD, true),
+        STANDARD.mode_shape(PHUGOID, true),
+    );
     let get = |table: TableId, state: &str, column: &str| {
         ctx.cell(table, "state", state, column)
             .map_or("–".into(), |v| format!("{v:.1}°"))
@@ -544,7 +547,7 @@ high-order reference).",
 }
 
 /// Real parts of the short-period and phugoid eigenvalues implied by the
-/// printed Tables 6-1/6-2 (`cluster` 0) or 6-3/6-4 (1): λ = q0/θ0 =
+/// printed Tables 6-1/6-2 (short period) or 6-3/6-4 (phugoid): λ = q0/θ0 =
 /// |q/θ|·e^{i·phase}.
 fn implied_real_parts(ctx: &Context, cluster: usize) -> Vec<f64> {
     let (magnitudes, phases) = (
@@ -595,10 +598,10 @@ fn expanded_eigenvalues(ctx: &Context, entry: &PublishedEntry) -> Assessment {
             "Expanded real parts — short period: implied by the printed Tables 6-1/6-2 (λ = q0/θ0) {}, ours standard {}, \
 as-published variant {}; phugoid: implied by Tables 6-3/6-4 {}, ours standard {}, as-published {}. The published expanded \
 system sits where the variant {} puts it, not where {} does.",
-            span(&implied_real_parts(ctx, 0)),
+            span(&implied_real_parts(ctx, SHORT_PERIOD)),
             span(&real_parts(ctx, &STANDARD.modes, "short_period")),
             span(&real_parts(ctx, &AS_PUBLISHED.modes, "short_period")),
-            span(&implied_real_parts(ctx, 1)),
+            span(&implied_real_parts(ctx, PHUGOID)),
             span(&real_parts(ctx, &STANDARD.modes, "phugoid")),
             span(&real_parts(ctx, &AS_PUBLISHED.modes, "phugoid")),
             describe_as_published(settings.as_ref()),
@@ -684,7 +687,7 @@ the separable picture both requirements together need Gauss nodes spanning about
 
 /// Sec 6.5.5 prose about the Table 6-5 phases.
 fn table_6_5_prose(ctx: &Context) -> Assessment {
-    let pairs = mode_pairs(ctx, STANDARD.mode_shape(1, false));
+    let pairs = mode_pairs(ctx, STANDARD.mode_shape(PHUGOID, false));
     let ours = pairs.iter().find(|p| p.0 == 11).and_then(|(_, m)| {
         let v = ctx.cell(
             STANDARD.theta_phases,

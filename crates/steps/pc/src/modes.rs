@@ -16,6 +16,10 @@ use serde::{Deserialize, Serialize};
 
 /// Names of the two clusters of the longitudinal model, by decreasing |λ|.
 pub const CLUSTER_NAMES: [&str; 2] = ["short_period", "phugoid"];
+/// The short-period cluster (an index into [`CLUSTER_NAMES`]).
+pub const SHORT_PERIOD: usize = 0;
+/// The phugoid cluster.
+pub const PHUGOID: usize = 1;
 
 /// Clusters the modes of `system` around the modes of the model at the
 /// linearisation point (Ĩ = 0), numbered short period first; the reference

@@ -11,7 +11,7 @@ use crate::expansion::{
 use crate::figures::{cluster_eigenvalue_markers, eigenvalue_panel};
 use crate::modes::{
     expansion_notes, longitudinal_clusters, modes_table, ratio_magnitude_phase, with_notes,
-    ModeRow, CLUSTER_NAMES,
+    ModeRow, CLUSTER_NAMES, PHUGOID, SHORT_PERIOD,
 };
 use anyhow::Context;
 use mavpc_aero::models::ModelArtifact;
@@ -81,22 +81,22 @@ pub struct ModeShapeTable {
 /// Tables 6-1…6-4, in order.
 pub const MODE_SHAPE_TABLES: [ModeShapeTable; 4] = [
     ModeShapeTable {
-        cluster: 0,
+        cluster: SHORT_PERIOD,
         phases: false,
         caption: "Magnitudes of state fluctuations relative to θ for short period modes",
     },
     ModeShapeTable {
-        cluster: 0,
+        cluster: SHORT_PERIOD,
         phases: true,
         caption: "Phase lead of states relative to θ for short period modes",
     },
     ModeShapeTable {
-        cluster: 1,
+        cluster: PHUGOID,
         phases: false,
         caption: "Magnitudes of state fluctuations relative to θ for phugoid modes",
     },
     ModeShapeTable {
-        cluster: 1,
+        cluster: PHUGOID,
         phases: true,
         caption: "Phase lead of states relative to θ for phugoid modes",
     },
@@ -112,6 +112,25 @@ pub struct ConventionIds {
     pub theta_phases: TableId,
     /// Every expanded mode: number, cluster, eigenvalue, effective intensity.
     pub modes: TableId<ModeRow>,
+}
+
+impl ConventionIds {
+    /// The tables of the expansion in `convention`.
+    pub fn of(convention: Convention) -> &'static Self {
+        match convention {
+            Convention::Standard => &STANDARD,
+            Convention::BestFit | Convention::CleanShift => &AS_PUBLISHED,
+        }
+    }
+
+    /// The table of `cluster` with phases or magnitudes.
+    pub fn mode_shape(&self, cluster: usize, phases: bool) -> TableId {
+        let i = MODE_SHAPE_TABLES
+            .iter()
+            .position(|t| t.cluster == cluster && t.phases == phases)
+            .expect("Tables 6-1…6-4 cover magnitudes and phases of both clusters");
+        self.mode_shapes[i]
+    }
 }
 
 /// The standard expansion's tables.
@@ -146,25 +165,7 @@ pub const EXPANSION: ValueId<PcExpansion> = ValueId::new("expansion");
 /// Fig 6-13: the expanded eigenvalues over the parametric loci.
 pub const FIG_6_13: FigureId = FigureId::new("fig_6_13");
 
-impl ConventionIds {
-    /// The tables of the expansion in `convention`.
-    pub fn of(convention: Convention) -> &'static Self {
-        match convention {
-            Convention::Standard => &STANDARD,
-            Convention::BestFit | Convention::CleanShift => &AS_PUBLISHED,
-        }
-    }
-
-    /// The table of `cluster` with phases or magnitudes.
-    pub fn mode_shape(&self, cluster: usize, phases: bool) -> TableId {
-        let i = MODE_SHAPE_TABLES
-            .iter()
-            .position(|t| t.cluster == cluster && t.phases == phases)
-            .expect("Tables 6-1…6-4 cover magnitudes and phases of both clusters");
-        self.mode_shapes[i]
-    }
-}
-
+/// The settings that define the expansions, from the parameters.
 fn settings(p: &PcExpandParams) -> ExpansionSettings {
     ExpansionSettings {
         family: p.family,

@@ -13,7 +13,10 @@ use crate::figures::{
     bounds_series, cluster_eigenvalue_markers, covering_range, eigenvalue_panel, widened,
     Coordinate,
 };
-use crate::modes::{expansion_notes, longitudinal_clusters, modes_table, ModeRow, CLUSTER_NAMES};
+use crate::modes::{
+    expansion_notes, longitudinal_clusters, modes_table, ModeRow, CLUSTER_NAMES, PHUGOID,
+    SHORT_PERIOD,
+};
 use crate::reference::deterministic_start_moments;
 use anyhow::Context;
 use mavpc_engine::{FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId};
@@ -366,7 +369,7 @@ fn modal_figures(
             FIG_6_15,
             &study.short,
             p.short_period_mode,
-            0,
+            SHORT_PERIOD,
             "short period",
         ),
         (
@@ -374,7 +377,7 @@ fn modal_figures(
             FIG_6_17,
             &study.long,
             p.phugoid_mode,
-            1,
+            PHUGOID,
             "phugoid",
         ),
     ] {
@@ -1068,7 +1071,7 @@ fn stable_phugoid_figure(
     channels: &[Channel],
     note: &str,
 ) -> anyhow::Result<Figure> {
-    let phugoid: Vec<_> = clusters.in_cluster(1).collect();
+    let phugoid: Vec<_> = clusters.in_cluster(PHUGOID).collect();
     let stable: Vec<usize> = phugoid
         .iter()
         .filter(|m| m.eigenvalue.re < 0.0 && m.eigenvalue.im > 0.0)
