@@ -304,6 +304,7 @@ fn shown_history(p: &GenmavTurbulenceMcParams) -> anyhow::Result<usize> {
         })
 }
 
+/// The model's state names, for messages.
 fn state_names(model: &ParametricStateSpace) -> String {
     model
         .states
@@ -322,6 +323,8 @@ struct IntensityCheck {
     negative_intensity_samples: usize,
 }
 
+/// Monte Carlo over Ĩ ~ N(0, σ_I²) and the Hermite PC of the same model from
+/// the Eq 6-41 state, on one grid.
 fn random_intensity_check(
     model: &ParametricStateSpace,
     p: &GenmavTurbulenceMcParams,
@@ -360,6 +363,7 @@ fn pc_series(check: &IntensityCheck, get: fn(&StateMoments) -> f64) -> Vec<Vec<f
         .collect()
 }
 
+/// `ch6_time_domain_mc_vs_pc`: both moments at the listed times.
 fn comparison_table(
     model: &ParametricStateSpace,
     checks: &[IntensityCheck],
@@ -416,6 +420,7 @@ fn comparison_table(
     ))
 }
 
+/// `ch6_time_domain_mc_vs_pc_summary`: agreement over whole trajectories.
 fn summary_table(
     model: &ParametricStateSpace,
     checks: &[IntensityCheck],
@@ -471,6 +476,7 @@ fn summary_table(
         ))
 }
 
+/// PC mean ± 3σ against the Monte Carlo mean ± 3 sd for one σ_I.
 fn comparison_figure(
     model: &ParametricStateSpace,
     check: &IntensityCheck,
@@ -563,6 +569,7 @@ fn gust_entry(model: &ParametricStateSpace) -> Result<Matrix, String> {
     Ok(e)
 }
 
+/// `ch9_scheduled_dryden`: the intensity estimate and η per averaging time.
 fn scheduled_table(
     model: &ParametricStateSpace,
     turbulence: &DrydenTurbulence,
@@ -620,6 +627,7 @@ fn scheduled_table(
     t
 }
 
+/// The §9.2 histories of one averaging time, and η against T.
 fn scheduled_figure(
     model: &ParametricStateSpace,
     runs: &[ScheduledResult],

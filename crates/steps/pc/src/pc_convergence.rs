@@ -141,6 +141,7 @@ struct Profile {
     profile: ModalOrderProfile,
 }
 
+/// The Fig 6-11/6-12 quantity for every order, convention and normalization.
 fn modal_profiles(expansion: &PcExpansion, orders: &[usize]) -> anyhow::Result<Vec<Profile>> {
     let mut out = Vec::new();
     for &order in orders {
@@ -176,6 +177,8 @@ const PROFILE_CAVEAT: &str = "It measures the basis scaling, not convergence: wi
     carries exactly 1/(p+1) of every mode's energy (flat by construction). Convergence is tested \
     in ch6_pc_convergence.";
 
+/// Fig 6-11 / 6-12: the profile of the standard expansion of `order`, monic
+/// and orthonormal, over the dissertation's y axis 0…`published_y`.
 fn profile_figure(profiles: &[Profile], order: usize, published_y: f64, note: &str) -> Figure {
     let k: Vec<f64> = (0..=order).map(|k| k as f64).collect();
     let mut series = Vec::new();
@@ -228,6 +231,7 @@ fn profile_figure(profiles: &[Profile], order: usize, published_y: f64, note: &s
     )
 }
 
+/// `n` as the captions spell it.
 fn ordinal(n: usize) -> String {
     match n {
         1 => "first".into(),
@@ -239,6 +243,7 @@ fn ordinal(n: usize) -> String {
     }
 }
 
+/// The normalization in column names.
 fn normalization_name(n: Normalization) -> &'static str {
     match n {
         Normalization::Monic => "monic",
@@ -246,6 +251,7 @@ fn normalization_name(n: Normalization) -> &'static str {
     }
 }
 
+/// `ch6_pc_modal_order_profile`: every computed profile per order.
 fn profile_table(profiles: &[Profile], note: &str) -> Table {
     let max_order = profiles.iter().map(|p| p.order).max().unwrap_or(0);
     let mut columns = vec!["polynomial_order".to_owned()];
@@ -304,6 +310,8 @@ struct MomentStudy {
     energy_share: Vec<Vec<f64>>,
 }
 
+/// The mean and σ of every tested order against the quadrature and the
+/// high-order PC, and the energy per order.
 fn moment_study(
     expansion: &PcExpansion,
     p: &PcConvergenceParams,
@@ -374,6 +382,7 @@ fn variance_shares(run: &StandardRun) -> anyhow::Result<Vec<Vec<f64>>> {
         .collect()
 }
 
+/// `ch6_pc_convergence`: the worst errors of every tested order.
 fn convergence_table(study: &MomentStudy, p: &PcConvergenceParams, note: &str) -> Table {
     let r = study.reference_order;
     let vs_high_mean = format!("max_mean_error_over_peak_std_vs_pc{r}");
@@ -428,6 +437,7 @@ fn convergence_table(study: &MomentStudy, p: &PcConvergenceParams, note: &str) -
     .note(note)
 }
 
+/// `ch6_pc_coefficient_energy`: the variance share per order and state.
 fn energy_table(study: &MomentStudy, note: &str) -> Table {
     let mut columns = vec!["polynomial_order".to_owned()];
     columns.extend(

@@ -322,6 +322,7 @@ impl Study {
     }
 }
 
+/// How the Monte Carlo reference was drawn, for the notes.
 fn settings_note(p: &PcMonteCarloParams) -> String {
     format!(
         "Monte Carlo: {} samples of ξ (seed {}, one ChaCha8 stream per sample), Ĩ = c + s·ξ of \
@@ -337,6 +338,8 @@ fn settings_note(p: &PcMonteCarloParams) -> String {
     )
 }
 
+/// `ch6_pc_monte_carlo`: PC of the table order against Monte Carlo per
+/// state and listed time.
 fn state_table(study: &Study, p: &PcMonteCarloParams, note: &str) -> anyhow::Result<Table> {
     let order = study
         .orders
@@ -396,6 +399,7 @@ fn state_table(study: &Study, p: &PcMonteCarloParams, note: &str) -> anyhow::Res
         .note(note))
 }
 
+/// `ch6_pc_monte_carlo_by_order`: every compared order.
 fn order_table(study: &Study, p: &PcMonteCarloParams, note: &str) -> Table {
     let rows: Vec<OrderComparisonRow> = study
         .orders
@@ -481,6 +485,7 @@ fn error_in_time(reference: &[MomentSeries], candidate: &[MomentSeries], std: bo
     })
 }
 
+/// The errors of the mean and σ against time (`ch6_pc_monte_carlo_error`).
 fn error_figure(study: &Study, p: &PcMonteCarloParams, note: &str) -> Figure {
     let mc_series = monte_carlo_moments(&study.monte_carlo);
     let panels = [(false, "mean"), (true, "σ")]
