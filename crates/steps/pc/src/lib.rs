@@ -19,6 +19,7 @@ mod reference;
 pub use assess::assess as assess_chapter_5;
 pub use assess_section_6_5::assess_section_6_5;
 pub use genmav_turbulence_mc::GenmavTurbulenceMc;
+pub use modes::ModeRow;
 pub use pc_convergence::PcConvergence;
 pub use pc_expand::PcExpand;
 pub use pc_monte_carlo::{PcMonteCarlo, BENCH_PC_COMPUTE, BENCH_PC_VS_MONTE_CARLO};
