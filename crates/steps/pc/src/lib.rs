@@ -5,16 +5,21 @@
 
 mod assess;
 mod assess_section_6_5;
-mod genmav_turbulence_mc;
-pub mod pc_common;
-mod pc_convergence;
-mod pc_expand;
-mod pc_monte_carlo;
-mod pc_simulate;
+mod channels;
+pub mod expansion;
+mod figures;
+pub mod genmav_turbulence_mc;
+mod modes;
+pub mod pc_convergence;
+pub mod pc_expand;
+pub mod pc_monte_carlo;
+pub mod pc_simulate;
+mod reference;
 
 pub use assess::assess as assess_chapter_5;
 pub use assess_section_6_5::assess_section_6_5;
 pub use genmav_turbulence_mc::GenmavTurbulenceMc;
+pub use modes::ModeRow;
 pub use pc_convergence::PcConvergence;
 pub use pc_expand::PcExpand;
 pub use pc_monte_carlo::{PcMonteCarlo, BENCH_PC_COMPUTE, BENCH_PC_VS_MONTE_CARLO};
