@@ -20,7 +20,7 @@
 
 use super::dag;
 use super::publish::Layout;
-use super::step::{Accepts, BoundRun, OutputSpec, Registry};
+use super::step::{Accepts, BoundRun, InputSpec, OutputSpec, Prepared, Registry, StepKind};
 use mavpc_yaml::{JsonImage, OrderedMap};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -213,161 +213,27 @@ impl Pipeline {
         root: &Path,
         registry: &Registry,
     ) -> Result<Self, ConfigError> {
-        let err = |kind, key: &[&str], message: String| ConfigError {
-            file: file.to_owned(),
-            line: mavpc_yaml::locate(text, key),
-            column: None,
-            key: key.join("."),
-            kind,
-            message,
-        };
-        let raw: RawPipeline = mavpc_yaml::from_str(text).map_err(|e| {
-            duplicate_step(text, file, &e.message).unwrap_or(ConfigError {
-                file: file.to_owned(),
-                line: e.line,
-                column: e.column,
-                key: String::new(),
-                kind: ConfigErrorKind::Syntax,
-                message: explain_syntax(&e.message),
-            })
-        })?;
-        if raw.steps.0.is_empty() {
-            return Err(err(
-                ConfigErrorKind::Syntax,
-                &["steps"],
-                "no steps are defined".into(),
-            ));
-        }
-        let names: Vec<&str> = raw.steps.0.iter().map(|(n, _)| n.as_str()).collect();
-
+        let at = Locator { text, file };
+        let raw = read_raw_pipeline(&at)?;
         // First pass: kinds and parameters (outputs depend on parameters).
-        let mut prepared = Vec::with_capacity(names.len());
-        for (name, step) in &raw.steps.0 {
-            if name.contains(['.', '/', '*']) || name.is_empty() {
-                return Err(err(
-                    ConfigErrorKind::Syntax,
-                    &["steps", name],
-                    "step names may not be empty or contain `.`, `/` or `*`".into(),
-                ));
-            }
-            let kind = registry.get(&step.kind).ok_or_else(|| {
-                let known: Vec<&str> = registry.kinds().iter().map(|k| k.kind()).collect();
-                err(
-                    ConfigErrorKind::UnknownKind,
-                    &["steps", name, "kind"],
-                    format!(
-                        "unknown step kind `{}`{}; registered kinds: {} (see `mavpc steps`)",
-                        step.kind,
-                        did_you_mean(&step.kind, &known),
-                        known.join(", ")
-                    ),
-                )
-            })?;
-            let params = match &step.params.0 {
-                serde_json::Value::Null => serde_json::Value::Object(Default::default()),
-                v => v.clone(),
-            };
-            let p = kind.prepare(params).map_err(|e| {
-                let mut key = vec!["steps", name.as_str(), "params"];
-                key.extend(e.path.iter().map(String::as_str));
-                err(
-                    ConfigErrorKind::Params,
-                    &key,
-                    format!(
-                        "{} (see `mavpc steps {}` for the parameters)",
-                        e.message,
-                        kind.kind()
-                    ),
-                )
-            })?;
-            prepared.push((kind, p));
-        }
-
-        // Second pass: inputs, now that every step's outputs are known.
-        let outputs: Vec<Vec<String>> = prepared
+        let prepared = raw
+            .steps
+            .0
             .iter()
-            .map(|(_, p)| p.outputs.iter().map(|o| o.name.clone()).collect())
-            .collect();
-        let mut steps = Vec::with_capacity(names.len());
-        for (index, ((name, step), (kind, p))) in raw.steps.0.iter().zip(prepared).enumerate() {
-            let specs = kind.inputs();
-            let mut bindings = Vec::new();
-            for (slot, value) in &step.inputs.0 {
-                let key = ["steps", name.as_str(), "inputs", slot.as_str()];
-                let spec = specs.iter().find(|s| s.name == slot).ok_or_else(|| {
-                    let slots: Vec<&str> = specs.iter().map(|s| s.name).collect();
-                    err(
-                        ConfigErrorKind::UnknownInput,
-                        &key,
-                        format!(
-                            "step kind `{}` has no input `{slot}`{}; its inputs are: {}",
-                            kind.kind(),
-                            did_you_mean(slot, &slots),
-                            if slots.is_empty() {
-                                "(none)".into()
-                            } else {
-                                slots.join(", ")
-                            }
-                        ),
-                    )
-                })?;
-                let written: Vec<&str> = match value {
-                    OneOrMany::One(s) => vec![s.as_str()],
-                    OneOrMany::Many(v) => v.iter().map(String::as_str).collect(),
-                };
-                let mut sources = Vec::new();
-                for w in &written {
-                    sources.extend(
-                        resolve_source(w, spec.accepts, &names, &outputs, root)
-                            .map_err(|(kind, message)| err(kind, &key, message))?,
-                    );
-                }
-                if sources.is_empty() {
-                    return Err(err(
-                        ConfigErrorKind::MissingInput,
-                        &key,
-                        "the input lists nothing".into(),
-                    ));
-                }
-                if !spec.many && sources.len() > 1 {
-                    return Err(err(
-                        ConfigErrorKind::WrongInputType,
-                        &key,
-                        format!(
-                            "input `{slot}` takes exactly one source, got {}",
-                            sources.len()
-                        ),
-                    ));
-                }
-                if sources
-                    .iter()
-                    .any(|s| matches!(s, Source::Artifact { step, .. } if *step == index))
-                {
-                    return Err(err(
-                        ConfigErrorKind::Cycle,
-                        &key,
-                        format!("step `{name}` consumes its own artifact"),
-                    ));
-                }
-                bindings.push(SlotBinding {
-                    slot: slot.clone(),
-                    written: written.iter().map(|w| (*w).to_owned()).collect(),
-                    sources,
-                });
-            }
-            if let Some(missing) = specs
+            .map(|(name, step)| prepare_step(&at, registry, name, step))
+            .collect::<Result<Vec<_>, _>>()?;
+        // Second pass: inputs, now that every step's outputs are known.
+        let referents = Referents {
+            names: raw.steps.0.iter().map(|(n, _)| n.as_str()).collect(),
+            outputs: prepared
                 .iter()
-                .find(|s| !s.optional && !bindings.iter().any(|b| b.slot == s.name))
-            {
-                return Err(err(
-                    ConfigErrorKind::MissingInput,
-                    &["steps", name, "inputs"],
-                    format!(
-                        "required input `{}` is not given ({})",
-                        missing.name, missing.doc
-                    ),
-                ));
-            }
+                .map(|(_, p)| p.outputs.iter().map(|o| o.name.clone()).collect())
+                .collect(),
+            root,
+        };
+        let mut steps = Vec::with_capacity(prepared.len());
+        for (index, ((name, step), (kind, p))) in raw.steps.0.iter().zip(prepared).enumerate() {
+            let inputs = bind_inputs(&at, &referents, index, name, step, kind)?;
             steps.push(StepInstance {
                 name: name.clone(),
                 kind: kind.kind(),
@@ -375,21 +241,12 @@ impl Pipeline {
                 description: step.description.clone(),
                 params: p.params,
                 outputs: p.outputs,
-                inputs: bindings,
+                inputs,
                 run: p.run,
                 line: mavpc_yaml::locate(text, &["steps", name]),
             });
         }
-
-        let deps: Vec<Vec<usize>> = steps.iter().map(StepInstance::upstream).collect();
-        let order = dag::topological_order(&deps).map_err(|cycle| {
-            let path: Vec<&str> = cycle.iter().map(|&i| steps[i].name.as_str()).collect();
-            err(
-                ConfigErrorKind::Cycle,
-                &["steps", path[0], "inputs"],
-                format!("the steps form a cycle: {}", path.join(" → ")),
-            )
-        })?;
+        let order = execution_order(&at, &steps)?;
         let dir = |d: &Option<String>, default: &str| root.join(d.as_deref().unwrap_or(default));
         let pipeline = Self {
             root: root.to_path_buf(),
@@ -399,13 +256,19 @@ impl Pipeline {
             steps,
             order,
         };
-        let layout = pipeline.layout();
+        pipeline.check_unique_outputs(&at)?;
+        Ok(pipeline)
+    }
+
+    /// Rejects two steps publishing the same path.
+    fn check_unique_outputs(&self, at: &Locator) -> Result<(), ConfigError> {
+        let layout = self.layout();
         let mut owners: BTreeMap<String, &str> = BTreeMap::new();
-        for step in &pipeline.steps {
+        for step in &self.steps {
             for out in &step.outputs {
                 for path in layout.paths(&out.publish, &step.name, &out.name) {
                     if let Some(other) = owners.insert(path.clone(), &step.name) {
-                        return Err(err(
+                        return Err(at.error(
                             ConfigErrorKind::DuplicateOutput,
                             &["steps", &step.name],
                             format!("publishes `{path}`, which step `{other}` publishes too"),
@@ -414,7 +277,7 @@ impl Pipeline {
                 }
             }
         }
-        Ok(pipeline)
+        Ok(())
     }
 
     /// The publication directories relative to the root.
@@ -439,14 +302,228 @@ impl Pipeline {
     }
 }
 
+/// Builds errors located in the pipeline text (the line of their key path).
+struct Locator<'a> {
+    text: &'a str,
+    file: &'a str,
+}
+
+impl Locator<'_> {
+    fn error(&self, kind: ConfigErrorKind, key: &[&str], message: String) -> ConfigError {
+        ConfigError {
+            file: self.file.to_owned(),
+            line: mavpc_yaml::locate(self.text, key),
+            column: None,
+            key: key.join("."),
+            kind,
+            message,
+        }
+    }
+}
+
+/// What an input may refer to: the steps (by name, with the names of their
+/// outputs) and the files under `root`.
+struct Referents<'a> {
+    names: Vec<&'a str>,
+    outputs: Vec<Vec<String>>,
+    root: &'a Path,
+}
+
+/// The pipeline file's YAML, with at least one step.
+fn read_raw_pipeline(at: &Locator) -> Result<RawPipeline, ConfigError> {
+    let raw: RawPipeline = mavpc_yaml::from_str(at.text).map_err(|e| {
+        duplicate_step(at.text, at.file, &e.message).unwrap_or(ConfigError {
+            file: at.file.to_owned(),
+            line: e.line,
+            column: e.column,
+            key: String::new(),
+            kind: ConfigErrorKind::Syntax,
+            message: explain_syntax(&e.message),
+        })
+    })?;
+    if raw.steps.0.is_empty() {
+        return Err(at.error(
+            ConfigErrorKind::Syntax,
+            &["steps"],
+            "no steps are defined".into(),
+        ));
+    }
+    Ok(raw)
+}
+
+/// One step's registered kind and its typed parameters (which fix its outputs).
+fn prepare_step<'r>(
+    at: &Locator,
+    registry: &'r Registry,
+    name: &str,
+    step: &RawStep,
+) -> Result<(&'r dyn StepKind, Prepared), ConfigError> {
+    if name.contains(['.', '/', '*']) || name.is_empty() {
+        return Err(at.error(
+            ConfigErrorKind::Syntax,
+            &["steps", name],
+            "step names may not be empty or contain `.`, `/` or `*`".into(),
+        ));
+    }
+    let kind = registry.get(&step.kind).ok_or_else(|| {
+        let known: Vec<&str> = registry.kinds().iter().map(|k| k.kind()).collect();
+        at.error(
+            ConfigErrorKind::UnknownKind,
+            &["steps", name, "kind"],
+            format!(
+                "unknown step kind `{}`{}; registered kinds: {} (see `mavpc steps`)",
+                step.kind,
+                did_you_mean(&step.kind, &known),
+                known.join(", ")
+            ),
+        )
+    })?;
+    let params = match &step.params.0 {
+        serde_json::Value::Null => serde_json::Value::Object(Default::default()),
+        v => v.clone(),
+    };
+    let prepared = kind.prepare(params).map_err(|e| {
+        let mut key = vec!["steps", name, "params"];
+        key.extend(e.path.iter().map(String::as_str));
+        at.error(
+            ConfigErrorKind::Params,
+            &key,
+            format!(
+                "{} (see `mavpc steps {}` for the parameters)",
+                e.message,
+                kind.kind()
+            ),
+        )
+    })?;
+    Ok((kind, prepared))
+}
+
+/// The sources of every input of step number `index`; every required slot must be bound.
+fn bind_inputs(
+    at: &Locator,
+    referents: &Referents,
+    index: usize,
+    name: &str,
+    step: &RawStep,
+    kind: &dyn StepKind,
+) -> Result<Vec<SlotBinding>, ConfigError> {
+    let specs = kind.inputs();
+    let bindings = step
+        .inputs
+        .0
+        .iter()
+        .map(|(slot, value)| {
+            let key = ["steps", name, "inputs", slot.as_str()];
+            let spec = specs.iter().find(|s| s.name == slot).ok_or_else(|| {
+                let slots: Vec<&str> = specs.iter().map(|s| s.name).collect();
+                at.error(
+                    ConfigErrorKind::UnknownInput,
+                    &key,
+                    format!(
+                        "step kind `{}` has no input `{slot}`{}; its inputs are: {}",
+                        kind.kind(),
+                        did_you_mean(slot, &slots),
+                        if slots.is_empty() {
+                            "(none)".into()
+                        } else {
+                            slots.join(", ")
+                        }
+                    ),
+                )
+            })?;
+            bind_slot(referents, index, name, slot, value, spec)
+                .map_err(|(kind, message)| at.error(kind, &key, message))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    if let Some(missing) = specs
+        .iter()
+        .find(|s| !s.optional && !bindings.iter().any(|b| b.slot == s.name))
+    {
+        return Err(at.error(
+            ConfigErrorKind::MissingInput,
+            &["steps", name, "inputs"],
+            format!(
+                "required input `{}` is not given ({})",
+                missing.name, missing.doc
+            ),
+        ));
+    }
+    Ok(bindings)
+}
+
+/// The sources written for input `slot` of step number `index` (`name`), checked
+/// against the slot's spec.
+fn bind_slot(
+    referents: &Referents,
+    index: usize,
+    name: &str,
+    slot: &str,
+    value: &OneOrMany,
+    spec: &InputSpec,
+) -> Result<SlotBinding, (ConfigErrorKind, String)> {
+    let written: Vec<&str> = match value {
+        OneOrMany::One(s) => vec![s.as_str()],
+        OneOrMany::Many(v) => v.iter().map(String::as_str).collect(),
+    };
+    let mut sources = Vec::new();
+    for w in &written {
+        sources.extend(resolve_source(w, spec.accepts, referents)?);
+    }
+    if sources.is_empty() {
+        return Err((
+            ConfigErrorKind::MissingInput,
+            "the input lists nothing".into(),
+        ));
+    }
+    if !spec.many && sources.len() > 1 {
+        return Err((
+            ConfigErrorKind::WrongInputType,
+            format!(
+                "input `{slot}` takes exactly one source, got {}",
+                sources.len()
+            ),
+        ));
+    }
+    if sources
+        .iter()
+        .any(|s| matches!(s, Source::Artifact { step, .. } if *step == index))
+    {
+        return Err((
+            ConfigErrorKind::Cycle,
+            format!("step `{name}` consumes its own artifact"),
+        ));
+    }
+    Ok(SlotBinding {
+        slot: slot.to_owned(),
+        written: written.iter().map(|w| (*w).to_owned()).collect(),
+        sources,
+    })
+}
+
+/// The steps in execution order, or the cycle that prevents one.
+fn execution_order(at: &Locator, steps: &[StepInstance]) -> Result<Vec<usize>, ConfigError> {
+    let deps: Vec<Vec<usize>> = steps.iter().map(StepInstance::upstream).collect();
+    dag::topological_order(&deps).map_err(|cycle| {
+        let path: Vec<&str> = cycle.iter().map(|&i| steps[i].name.as_str()).collect();
+        at.error(
+            ConfigErrorKind::Cycle,
+            &["steps", path[0], "inputs"],
+            format!("the steps form a cycle: {}", path.join(" → ")),
+        )
+    })
+}
+
 /// Interprets one written input: `step.artifact`, `step.*`, or a path/glob.
 fn resolve_source(
     written: &str,
     accepts: Accepts,
-    names: &[&str],
-    outputs: &[Vec<String>],
-    root: &Path,
+    referents: &Referents,
 ) -> Result<Vec<Source>, (ConfigErrorKind, String)> {
+    let Referents {
+        names,
+        outputs,
+        root,
+    } = referents;
     let as_reference = written
         .split_once('.')
         .filter(|(step, _)| !written.contains('/') && names.contains(step));

@@ -7,7 +7,7 @@
 //! use upstream *artifact* hashes, so a rerun that reproduces the same
 //! artifacts does not invalidate anything downstream.
 
-use super::artifact::UpstreamArtifact;
+use super::artifact::{Outputs, UpstreamArtifact};
 use super::cache::{
     hash_bytes, ArtifactRecord, Cache, InputHash, KeyMaterial, ObjectRef, Producer, PublishedFile,
     StepRecord, ENGINE_KEY_VERSION,
@@ -174,118 +174,27 @@ impl<'p> Engine<'p> {
         let cache = Cache::open(&self.cache_dir)?;
         let _lock = cache.lock()?;
         cache.clear_tmp()?;
-        let files = self.read_files(&selected)?;
-        // Asked of git only if something runs: a no-op run stays fast.
-        let producer: OnceLock<Producer> = OnceLock::new();
+        let session = Session {
+            files: &self.read_files(&selected)?,
+            cache: &cache,
+            // Asked of git only if something runs: a no-op run stays fast.
+            producer: &OnceLock::new(),
+            reporter,
+        };
 
         reporter.begin(selected.len());
-        let mut records: Vec<Option<StepRecord>> = vec![None; n];
-        let mut outcomes: BTreeMap<usize, Outcome> = BTreeMap::new();
-        let mut waiting: Vec<usize> = (0..n).map(|i| self.deps[i].len()).collect();
-        let mut ready: BTreeSet<usize> = selected
-            .iter()
-            .copied()
-            .filter(|&i| waiting[i] == 0)
-            .collect();
-        let position: HashMap<usize, usize> = self
-            .pipeline
-            .order
-            .iter()
-            .enumerate()
-            .map(|(p, &i)| (i, p))
-            .collect();
-        let (tx, rx) = mpsc::channel::<(usize, Result<StepRecord, String>, f64)>();
-
-        std::thread::scope(|scope| -> anyhow::Result<()> {
-            let mut running = 0usize;
-            loop {
-                // Launch ready steps in pipeline order, up to `jobs` at once.
-                while running < jobs {
-                    let Some(&i) = ready.iter().min_by_key(|&&i| position[&i]) else {
-                        break;
-                    };
-                    ready.remove(&i);
-                    let step = &self.pipeline.steps[i];
-                    let material = self
-                        .material(i, &files, &records)
-                        .expect("all upstream steps are done");
-                    let key = material.key();
-                    if !forced.contains(&i) {
-                        if let Ok(record) = valid_record(&cache, &key) {
-                            self.materialize(&cache, &record)?;
-                            cache.put_last_run(&record.material)?;
-                            records[i] = Some(record);
-                            reporter.finished(&step.name, &Outcome::Cached);
-                            outcomes.insert(i, Outcome::Cached);
-                            self.release(i, &selected, &mut waiting, &mut ready);
-                            continue;
-                        }
-                    }
-                    let why = if forced.contains(&i) {
-                        "forced".to_owned()
-                    } else {
-                        explain(&material, Some(&cache), &key).join("; ")
-                    };
-                    reporter.started(&step.name, &why);
-                    let upstream: Vec<StepRecord> = self.deps[i]
-                        .iter()
-                        .map(|&d| records[d].clone().expect("upstream done"))
-                        .collect();
-                    let (tx, cache, files, producer) = (tx.clone(), &cache, &files, &producer);
-                    running += 1;
-                    scope.spawn(move || {
-                        let t0 = Instant::now();
-                        let result =
-                            self.execute(i, material, &upstream, files, cache, producer, reporter);
-                        let _ = tx.send((i, result, t0.elapsed().as_secs_f64()));
-                    });
-                }
-                if running == 0 {
-                    break;
-                }
-                let (i, result, seconds) = rx.recv().expect("a worker reports");
-                running -= 1;
-                let name = &self.pipeline.steps[i].name;
-                match result {
-                    Ok(record) => {
-                        records[i] = Some(record);
-                        let outcome = Outcome::Ran { seconds };
-                        reporter.finished(name, &outcome);
-                        outcomes.insert(i, outcome);
-                        self.release(i, &selected, &mut waiting, &mut ready);
-                    }
-                    Err(message) => {
-                        let outcome = Outcome::Failed { message };
-                        reporter.finished(name, &outcome);
-                        outcomes.insert(i, outcome);
-                        for d in dag::downstream_closure(&self.deps, &[i]) {
-                            if d != i && selected.contains(&d) && !outcomes.contains_key(&d) {
-                                let skipped = Outcome::Skipped {
-                                    upstream: name.clone(),
-                                };
-                                reporter.finished(&self.pipeline.steps[d].name, &skipped);
-                                outcomes.insert(d, skipped);
-                                ready.remove(&d);
-                            }
-                        }
-                    }
-                }
-            }
-            Ok(())
-        })?;
+        let mut schedule = Schedule::new(self, selected, forced);
+        self.run_scheduled(&mut schedule, jobs, &session)?;
         reporter.end();
 
+        let mut records = schedule.records;
         // Unselected steps keep whatever fresh records they have.
-        if selected.len() < n {
-            for (name, freshness) in self.status(&[], false)?.steps {
-                let i = self.pipeline.index_of(&name).expect("status names steps");
-                if let (None, Freshness::Fresh { key }) = (&records[i], freshness) {
-                    records[i] = cache.record(&key);
-                }
-            }
+        if schedule.selected.len() < n {
+            self.add_fresh_records(&mut records, &cache)?;
         }
         let complete = options.only.is_empty()
-            && outcomes
+            && schedule
+                .outcomes
                 .values()
                 .all(|o| matches!(o, Outcome::Cached | Outcome::Ran { .. }));
         let manifest = manifest::write(self.pipeline, &cache, &records, complete)?;
@@ -294,7 +203,8 @@ impl<'p> Engine<'p> {
             .order
             .iter()
             .filter_map(|i| {
-                outcomes
+                schedule
+                    .outcomes
                     .get(i)
                     .map(|o| (self.pipeline.steps[*i].name.clone(), o.clone()))
             })
@@ -302,22 +212,97 @@ impl<'p> Engine<'p> {
         Ok(RunSummary { outcomes, manifest })
     }
 
-    /// Marks `i` done and moves dependents whose inputs are all done to `ready`.
-    fn release(
+    /// Runs the selected steps as they become ready, up to `jobs` at a time, each
+    /// in its own worker thread; cached steps are materialized instead.
+    fn run_scheduled(
         &self,
-        i: usize,
-        selected: &BTreeSet<usize>,
-        waiting: &mut [usize],
-        ready: &mut BTreeSet<usize>,
-    ) {
-        for (j, ds) in self.deps.iter().enumerate() {
-            if ds.contains(&i) {
-                waiting[j] -= 1;
-                if waiting[j] == 0 && selected.contains(&j) {
-                    ready.insert(j);
+        schedule: &mut Schedule,
+        jobs: usize,
+        session: &Session,
+    ) -> anyhow::Result<()> {
+        let (tx, rx) = mpsc::channel::<(usize, Result<StepRecord, String>, f64)>();
+        std::thread::scope(|scope| -> anyhow::Result<()> {
+            let mut running = 0usize;
+            loop {
+                // Launch ready steps in pipeline order, up to `jobs` at once.
+                while running < jobs {
+                    let Some(i) = schedule.next_ready() else {
+                        break;
+                    };
+                    let Some(material) = self.reuse_or_start(i, schedule, session)? else {
+                        continue;
+                    };
+                    let upstream: Vec<StepRecord> = self.deps[i]
+                        .iter()
+                        .map(|&d| schedule.records[d].clone().expect("upstream done"))
+                        .collect();
+                    let tx = tx.clone();
+                    running += 1;
+                    scope.spawn(move || {
+                        let t0 = Instant::now();
+                        let result = self.execute(i, material, &upstream, session);
+                        let _ = tx.send((i, result, t0.elapsed().as_secs_f64()));
+                    });
+                }
+                if running == 0 {
+                    break;
+                }
+                let (i, result, seconds) = rx.recv().expect("a worker reports");
+                running -= 1;
+                match result {
+                    Ok(record) => schedule.done(i, record, Outcome::Ran { seconds }, session),
+                    Err(message) => schedule.failed(i, message, session),
                 }
             }
+            Ok(())
+        })
+    }
+
+    /// Materializes step `i` from the cache when its record is valid and it is
+    /// not forced (None); otherwise reports it started and returns its key
+    /// material, to run it.
+    fn reuse_or_start(
+        &self,
+        i: usize,
+        schedule: &mut Schedule,
+        session: &Session,
+    ) -> anyhow::Result<Option<KeyMaterial>> {
+        let step = &self.pipeline.steps[i];
+        let material = self
+            .material(i, session.files, &schedule.records)
+            .expect("all upstream steps are done");
+        let key = material.key();
+        let forced = schedule.forced.contains(&i);
+        if !forced {
+            if let Ok(record) = valid_record(session.cache, &key) {
+                self.materialize(session.cache, &record)?;
+                session.cache.put_last_run(&record.material)?;
+                schedule.done(i, record, Outcome::Cached, session);
+                return Ok(None);
+            }
         }
+        let why = if forced {
+            "forced".to_owned()
+        } else {
+            explain(&material, Some(session.cache), &key).join("; ")
+        };
+        session.reporter.started(&step.name, &why);
+        Ok(Some(material))
+    }
+
+    /// Fills in the records of the steps that are fresh but have none yet.
+    fn add_fresh_records(
+        &self,
+        records: &mut [Option<StepRecord>],
+        cache: &Cache,
+    ) -> anyhow::Result<()> {
+        for (name, freshness) in self.status(&[], false)?.steps {
+            let i = self.pipeline.index_of(&name).expect("status names steps");
+            if let (None, Freshness::Fresh { key }) = (&records[i], freshness) {
+                records[i] = cache.record(&key);
+            }
+        }
+        Ok(())
     }
 
     /// Reads and hashes the input files of the given steps.
@@ -449,35 +434,21 @@ impl<'p> Engine<'p> {
 
     /// Runs step `i` in a worker thread: inputs, the computation, rendering,
     /// storage, publication.
-    #[allow(clippy::too_many_arguments)]
     fn execute(
         &self,
         i: usize,
         material: KeyMaterial,
         upstream: &[StepRecord],
-        files: &FileTable,
-        cache: &Cache,
-        producer: &OnceLock<Producer>,
-        reporter: &dyn Reporter,
+        session: &Session,
     ) -> Result<StepRecord, String> {
+        let cache = session.cache;
         let step = &self.pipeline.steps[i];
-        let inputs = self.inputs(step, upstream, files, cache)?;
+        let inputs = self.inputs(step, upstream, session.files, cache)?;
         let ctx = StepContext {
             step_name: &step.name,
-            progress: reporter,
+            progress: session.reporter,
         };
-        let outputs =
-            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| (step.run)(&inputs, &ctx)))
-                .map_err(|panic| {
-                    let what = panic
-                        .downcast_ref::<String>()
-                        .cloned()
-                        .or_else(|| panic.downcast_ref::<&str>().map(|s| (*s).to_owned()))
-                        .unwrap_or_else(|| "unknown panic".into());
-                    format!("the step panicked (a bug in mavpc, please report it): {what}")
-                })?
-                .map_err(|e| format!("{e:#}"))?;
-
+        let outputs = run_guarded(step, &inputs, &ctx)?;
         let declared: BTreeSet<&str> = step.outputs.iter().map(|o| o.name.as_str()).collect();
         let produced: BTreeSet<&str> = outputs.names().collect();
         if declared != produced {
@@ -486,6 +457,35 @@ impl<'p> Engine<'p> {
                 produced, declared
             ));
         }
+        let io =
+            |e: std::io::Error| format!("cannot write to the cache {}: {e}", cache.dir().display());
+        let record = StepRecord {
+            key: material.key(),
+            material,
+            produced_by: session
+                .producer
+                .get_or_init(|| Producer {
+                    mavpc_version: env!("CARGO_PKG_VERSION").to_owned(),
+                    git_revision: git_revision(&self.pipeline.root),
+                })
+                .clone(),
+            artifacts: self.store_artifacts(step, &outputs, cache)?,
+        };
+        cache.put_record(&record).map_err(io)?;
+        cache.put_last_run(&record.material).map_err(io)?;
+        self.materialize(cache, &record)
+            .map_err(|e| e.to_string())?;
+        Ok(record)
+    }
+
+    /// Renders each declared output of `step` and stores its value and files in
+    /// the cache; an artifact's hash covers its kind, value and files.
+    fn store_artifacts(
+        &self,
+        step: &StepInstance,
+        outputs: &Outputs,
+        cache: &Cache,
+    ) -> Result<BTreeMap<String, ArtifactRecord>, String> {
         let io =
             |e: std::io::Error| format!("cannot write to the cache {}: {e}", cache.dir().display());
         let mut artifacts = BTreeMap::new();
@@ -514,22 +514,7 @@ impl<'p> Engine<'p> {
                 },
             );
         }
-        let record = StepRecord {
-            key: material.key(),
-            material,
-            produced_by: producer
-                .get_or_init(|| Producer {
-                    mavpc_version: env!("CARGO_PKG_VERSION").to_owned(),
-                    git_revision: git_revision(&self.pipeline.root),
-                })
-                .clone(),
-            artifacts,
-        };
-        cache.put_record(&record).map_err(io)?;
-        cache.put_last_run(&record.material).map_err(io)?;
-        self.materialize(cache, &record)
-            .map_err(|e| e.to_string())?;
-        Ok(record)
+        Ok(artifacts)
     }
 
     /// The typed inputs of a step.
@@ -595,6 +580,118 @@ impl<'p> Engine<'p> {
                 .map_err(|e| anyhow::anyhow!("cannot publish {}: {e}", dest.display()))
         })
     }
+}
+
+/// What every step of one run shares.
+struct Session<'a> {
+    /// The input files, read and hashed once.
+    files: &'a FileTable,
+    cache: &'a Cache,
+    /// Who produced the records (asked of git on first use).
+    producer: &'a OnceLock<Producer>,
+    reporter: &'a dyn Reporter,
+}
+
+/// The bookkeeping of one run: which steps are selected and forced, what each
+/// finished step produced, and which are ready to start.
+struct Schedule<'s> {
+    steps: &'s [StepInstance],
+    deps: &'s [Vec<usize>],
+    selected: BTreeSet<usize>,
+    forced: BTreeSet<usize>,
+    records: Vec<Option<StepRecord>>,
+    outcomes: BTreeMap<usize, Outcome>,
+    /// Per step, the number of its upstream steps not done yet.
+    waiting: Vec<usize>,
+    /// Selected steps whose upstream steps are all done.
+    ready: BTreeSet<usize>,
+    /// Position of each step in the pipeline's execution order.
+    position: HashMap<usize, usize>,
+}
+
+impl<'s> Schedule<'s> {
+    fn new(engine: &'s Engine, selected: BTreeSet<usize>, forced: BTreeSet<usize>) -> Self {
+        let n = engine.pipeline.steps.len();
+        let waiting: Vec<usize> = (0..n).map(|i| engine.deps[i].len()).collect();
+        let ready = selected
+            .iter()
+            .copied()
+            .filter(|&i| waiting[i] == 0)
+            .collect();
+        let position = engine
+            .pipeline
+            .order
+            .iter()
+            .enumerate()
+            .map(|(p, &i)| (i, p))
+            .collect();
+        Self {
+            steps: &engine.pipeline.steps,
+            deps: &engine.deps,
+            selected,
+            forced,
+            records: vec![None; n],
+            outcomes: BTreeMap::new(),
+            waiting,
+            ready,
+            position,
+        }
+    }
+
+    /// The first ready step in pipeline order, taken off the ready list.
+    fn next_ready(&mut self) -> Option<usize> {
+        let &i = self.ready.iter().min_by_key(|&&i| self.position[&i])?;
+        self.ready.remove(&i);
+        Some(i)
+    }
+
+    /// Records step `i` as done and moves dependents whose inputs are all done to
+    /// `ready`.
+    fn done(&mut self, i: usize, record: StepRecord, outcome: Outcome, session: &Session) {
+        self.records[i] = Some(record);
+        session.reporter.finished(&self.steps[i].name, &outcome);
+        self.outcomes.insert(i, outcome);
+        for (j, ds) in self.deps.iter().enumerate() {
+            if ds.contains(&i) {
+                self.waiting[j] -= 1;
+                if self.waiting[j] == 0 && self.selected.contains(&j) {
+                    self.ready.insert(j);
+                }
+            }
+        }
+    }
+
+    /// Records step `i` as failed and skips the selected steps downstream of it.
+    fn failed(&mut self, i: usize, message: String, session: &Session) {
+        let name = &self.steps[i].name;
+        let outcome = Outcome::Failed { message };
+        session.reporter.finished(name, &outcome);
+        self.outcomes.insert(i, outcome);
+        for d in dag::downstream_closure(self.deps, &[i]) {
+            if d != i && self.selected.contains(&d) && !self.outcomes.contains_key(&d) {
+                let skipped = Outcome::Skipped {
+                    upstream: name.clone(),
+                };
+                session.reporter.finished(&self.steps[d].name, &skipped);
+                self.outcomes.insert(d, skipped);
+                self.ready.remove(&d);
+            }
+        }
+    }
+}
+
+/// The step's computation, with a panic turned into an error naming it a bug.
+fn run_guarded(step: &StepInstance, inputs: &Inputs, ctx: &StepContext) -> Result<Outputs, String> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| (step.run)(inputs, ctx)))
+        .map_err(|panic| {
+            let what = panic
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| panic.downcast_ref::<&str>().map(|s| (*s).to_owned()))
+                .unwrap_or_else(|| "unknown panic".into());
+            format!("the step panicked (a bug in mavpc, please report it): {what}")
+        })?
+        .map_err(|e| format!("{e:#}"))
 }
 
 /// Whether the file at `dest` has exactly the content of `object`.
