@@ -199,128 +199,8 @@ where
     let y_span = chart.y_range();
     let mut labelled = false;
     for (i, series) in panel.series.iter().enumerate() {
-        let color = palette(series.color.unwrap_or(i));
-        let stroke = ShapeStyle::from(&color).stroke_width(style::LINE_WIDTH);
-        let label = series.label.as_str();
-        let annotate = |anno: &mut SeriesAnno<'_, DB>| label_series(anno, series, color, stroke);
-        labelled |= !label.is_empty();
-        match &series.kind {
-            SeriesKind::Line { points } => {
-                let mut first = true;
-                for segment in finite_segments(points) {
-                    let anno = draw_polyline(&mut chart, segment, series.dash, stroke)?;
-                    if first {
-                        annotate(anno);
-                        first = false;
-                    }
-                }
-            }
-            SeriesKind::Markers { points, marker } => {
-                let pts: Vec<(f64, f64)> = points
-                    .iter()
-                    .filter(|p| p[0].is_finite() && p[1].is_finite())
-                    .map(|p| (p[0], p[1]))
-                    .collect();
-                let s = style::MARKER_SIZE;
-                let anno = match marker {
-                    Marker::Circle => {
-                        chart.draw_series(pts.iter().map(|&c| Circle::new(c, s, color.filled())))?
-                    }
-                    Marker::Cross => {
-                        chart.draw_series(pts.iter().map(|&c| Cross::new(c, s, stroke)))?
-                    }
-                    Marker::Triangle => chart.draw_series(
-                        pts.iter()
-                            .map(|&c| TriangleMarker::new(c, s + 1, color.filled())),
-                    )?,
-                    Marker::Square => chart.draw_series(pts.iter().map(|&c| {
-                        EmptyElement::at(c) + Rectangle::new([(-s, -s), (s, s)], color.filled())
-                    }))?,
-                };
-                annotate(anno);
-            }
-            SeriesKind::Band { x, lower, upper } => {
-                let mut outline: Vec<(f64, f64)> =
-                    x.iter().zip(upper).map(|(&a, &b)| (a, b)).collect();
-                outline.extend(x.iter().zip(lower).rev().map(|(&a, &b)| (a, b)));
-                outline.retain(|p| p.0.is_finite() && p.1.is_finite());
-                annotate(chart.draw_series(std::iter::once(Polygon::new(
-                    outline,
-                    color.mix(0.22).filled(),
-                )))?);
-            }
-            SeriesKind::ErrorBars { points } => {
-                let finite: Vec<[f64; 4]> = points
-                    .iter()
-                    .copied()
-                    .filter(|p| p.iter().all(|v| v.is_finite()))
-                    .collect();
-                chart.draw_series(
-                    finite
-                        .iter()
-                        .map(|p| PathElement::new(vec![(p[0], p[2]), (p[0], p[3])], stroke)),
-                )?;
-                annotate(
-                    chart.draw_series(
-                        finite
-                            .iter()
-                            .map(|p| Circle::new((p[0], p[1]), style::MARKER_SIZE, color.filled())),
-                    )?,
-                );
-            }
-            SeriesKind::Rect { x, y, filled } => {
-                let shape = if *filled {
-                    color.mix(0.25).filled()
-                } else {
-                    stroke
-                };
-                annotate(chart.draw_series(std::iter::once(Rectangle::new(
-                    [(x[0], y[0]), (x[1], y[1])],
-                    shape,
-                )))?);
-            }
-            SeriesKind::Heatmap { x, y, z } => {
-                let z_max = z
-                    .iter()
-                    .flatten()
-                    .copied()
-                    .filter(|v| v.is_finite())
-                    .fold(0.0_f64, f64::max);
-                let xe = cell_edges(x);
-                let ye = cell_edges(y);
-                let mut cells = Vec::new();
-                for (i, row) in z.iter().enumerate().take(y.len()) {
-                    for (j, &v) in row.iter().enumerate().take(x.len()) {
-                        if v.is_finite() && z_max > 0.0 && v > 0.0 {
-                            let c = ViridisRGB::get_color_normalized(v, 0.0, z_max);
-                            cells.push(Rectangle::new(
-                                [(xe[j], ye[i]), (xe[j + 1], ye[i + 1])],
-                                c.filled(),
-                            ));
-                        }
-                    }
-                }
-                annotate(chart.draw_series(cells)?);
-            }
-            SeriesKind::VLine { x } => {
-                let (lo, hi) = (y_span.start, y_span.end);
-                annotate(draw_polyline(
-                    &mut chart,
-                    vec![(*x, lo), (*x, hi)],
-                    series.dash,
-                    stroke,
-                )?);
-            }
-            SeriesKind::HLine { y } => {
-                let (lo, hi) = (x_span.start, x_span.end);
-                annotate(draw_polyline(
-                    &mut chart,
-                    vec![(lo, *y), (hi, *y)],
-                    series.dash,
-                    stroke,
-                )?);
-            }
-        }
+        labelled |= !series.label.is_empty();
+        draw_series(&mut chart, series, i, &x_span, &y_span)?;
     }
     if labelled {
         if let Some(position) = legend_position(panel.legend) {
@@ -336,12 +216,192 @@ where
     Ok(())
 }
 
+/// The legend handle of a drawn series (or the drawing error).
+type Drawn<'a, 'b, DB> =
+    Result<&'b mut SeriesAnno<'a, DB>, DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// Draws series number `index` of a panel whose axes span `x_span` × `y_span`
+/// (vertical and horizontal lines run across them) and gives it its legend entry.
+fn draw_series<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    series: &Series,
+    index: usize,
+    x_span: &std::ops::Range<f64>,
+    y_span: &std::ops::Range<f64>,
+) -> DrawResult<DB>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let color = palette(series.color.unwrap_or(index));
+    let stroke = ShapeStyle::from(&color).stroke_width(style::LINE_WIDTH);
+    let annotate = |anno: &mut SeriesAnno<'_, DB>| label_series(anno, series, color, stroke);
+    match &series.kind {
+        SeriesKind::Line { points } => {
+            let mut first = true;
+            for segment in finite_segments(points) {
+                let anno = draw_polyline(chart, segment, series.dash, stroke)?;
+                if first {
+                    annotate(anno);
+                    first = false;
+                }
+            }
+        }
+        SeriesKind::Markers { points, marker } => {
+            annotate(draw_markers(chart, points, *marker, color, stroke)?)
+        }
+        SeriesKind::Band { x, lower, upper } => {
+            let mut outline: Vec<(f64, f64)> = x.iter().zip(upper).map(|(&a, &b)| (a, b)).collect();
+            outline.extend(x.iter().zip(lower).rev().map(|(&a, &b)| (a, b)));
+            outline.retain(|p| p.0.is_finite() && p.1.is_finite());
+            annotate(chart.draw_series(std::iter::once(Polygon::new(
+                outline,
+                color.mix(0.22).filled(),
+            )))?);
+        }
+        SeriesKind::ErrorBars { points } => {
+            annotate(draw_error_bars(chart, points, color, stroke)?)
+        }
+        SeriesKind::Rect { x, y, filled } => {
+            let shape = if *filled {
+                color.mix(0.25).filled()
+            } else {
+                stroke
+            };
+            annotate(chart.draw_series(std::iter::once(Rectangle::new(
+                [(x[0], y[0]), (x[1], y[1])],
+                shape,
+            )))?);
+        }
+        SeriesKind::Heatmap { x, y, z } => annotate(draw_heatmap(chart, x, y, z)?),
+        SeriesKind::VLine { x } => {
+            let (lo, hi) = (y_span.start, y_span.end);
+            annotate(draw_polyline(
+                chart,
+                vec![(*x, lo), (*x, hi)],
+                series.dash,
+                stroke,
+            )?);
+        }
+        SeriesKind::HLine { y } => {
+            let (lo, hi) = (x_span.start, x_span.end);
+            annotate(draw_polyline(
+                chart,
+                vec![(lo, *y), (hi, *y)],
+                series.dash,
+                stroke,
+            )?);
+        }
+    }
+    Ok(())
+}
+
+/// The finite points of a marker series, each drawn as `marker`.
+fn draw_markers<'a, 'b, DB, X, Y>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    points: &[[f64; 2]],
+    marker: Marker,
+    color: RGBColor,
+    stroke: ShapeStyle,
+) -> Drawn<'a, 'b, DB>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let pts: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| p[0].is_finite() && p[1].is_finite())
+        .map(|p| (p[0], p[1]))
+        .collect();
+    let s = style::MARKER_SIZE;
+    match marker {
+        Marker::Circle => chart.draw_series(pts.iter().map(|&c| Circle::new(c, s, color.filled()))),
+        Marker::Cross => chart.draw_series(pts.iter().map(|&c| Cross::new(c, s, stroke))),
+        Marker::Triangle => chart.draw_series(
+            pts.iter()
+                .map(|&c| TriangleMarker::new(c, s + 1, color.filled())),
+        ),
+        Marker::Square => chart
+            .draw_series(pts.iter().map(|&c| {
+                EmptyElement::at(c) + Rectangle::new([(-s, -s), (s, s)], color.filled())
+            })),
+    }
+}
+
+/// Error bars `[x, y, lower, upper]`: a vertical bar from lower to upper and a
+/// circle at y, for every finite point.
+fn draw_error_bars<'a, 'b, DB, X, Y>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    points: &[[f64; 4]],
+    color: RGBColor,
+    stroke: ShapeStyle,
+) -> Drawn<'a, 'b, DB>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let finite: Vec<[f64; 4]> = points
+        .iter()
+        .copied()
+        .filter(|p| p.iter().all(|v| v.is_finite()))
+        .collect();
+    chart.draw_series(
+        finite
+            .iter()
+            .map(|p| PathElement::new(vec![(p[0], p[2]), (p[0], p[3])], stroke)),
+    )?;
+    chart.draw_series(
+        finite
+            .iter()
+            .map(|p| Circle::new((p[0], p[1]), style::MARKER_SIZE, color.filled())),
+    )
+}
+
+/// Cells of `z` (rows along y, columns along x) coloured on the viridis scale
+/// from 0 to the largest finite value; empty and non-positive cells stay blank.
+fn draw_heatmap<'a, 'b, DB, X, Y>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    x: &[f64],
+    y: &[f64],
+    z: &[Vec<f64>],
+) -> Drawn<'a, 'b, DB>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let z_max = z
+        .iter()
+        .flatten()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0_f64, f64::max);
+    let xe = cell_edges(x);
+    let ye = cell_edges(y);
+    let mut cells = Vec::new();
+    for (i, row) in z.iter().enumerate().take(y.len()) {
+        for (j, &v) in row.iter().enumerate().take(x.len()) {
+            if v.is_finite() && z_max > 0.0 && v > 0.0 {
+                let c = ViridisRGB::get_color_normalized(v, 0.0, z_max);
+                cells.push(Rectangle::new(
+                    [(xe[j], ye[i]), (xe[j + 1], ye[i + 1])],
+                    c.filled(),
+                ));
+            }
+        }
+    }
+    chart.draw_series(cells)
+}
+
 fn draw_polyline<'a, 'b, DB, X, Y>(
     chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     points: Vec<(f64, f64)>,
     dash: Dash,
     stroke: ShapeStyle,
-) -> Result<&'b mut SeriesAnno<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>>
+) -> Drawn<'a, 'b, DB>
 where
     DB: DrawingBackend + 'a,
     X: Ranged<ValueType = f64>,
