@@ -112,68 +112,11 @@ pub fn read_csv(file: &str, bytes: &[u8], schema: &CsvSchema) -> Result<DataFram
         message,
     };
     let (header_line, data_lines) = line_numbers(bytes);
-    let raw = CsvReadOptions::default()
-        .with_has_header(true)
-        .with_infer_schema_length(Some(0)) // every column as text: cells are checked below
-        .with_parse_options(CsvParseOptions::default().with_comment_prefix(Some("#")))
-        .into_reader_with_file_handle(Cursor::new(bytes.to_vec()))
-        .finish()
-        .map_err(|e| {
-            err(
-                None,
-                None,
-                format!(
-                    "not a readable CSV file ({} expected): {e}",
-                    schema.description
-                ),
-            )
-        })?;
-    if raw.height() != data_lines.len() {
-        return Err(err(
-            None,
-            None,
-            format!(
-                "parsed {} rows but the file has {} data lines (unbalanced quotes?)",
-                raw.height(),
-                data_lines.len()
-            ),
-        ));
-    }
-    if raw.height() == 0 {
-        return Err(err(
-            header_line,
-            None,
-            "the file has a header but no data rows".into(),
-        ));
-    }
-    let present: Vec<String> = raw
-        .get_column_names()
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    let missing: Vec<&str> = schema
-        .columns
-        .iter()
-        .map(|c| c.name.as_str())
-        .filter(|n| !present.iter().any(|p| p == n))
-        .collect();
-    if !missing.is_empty() {
-        return Err(err(
-            header_line,
-            None,
-            format!(
-                "missing required column(s) {} for {}; the header has: {}",
-                missing
-                    .iter()
-                    .map(|m| format!("`{m}`"))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-                schema.description,
-                present.join(", ")
-            ),
-        ));
-    }
-
+    let raw = read_text_frame(bytes, schema, data_lines.len()).map_err(|e| match e {
+        FrameError::Unreadable(message) => err(None, None, message),
+        FrameError::NoRows(message) => err(header_line, None, message),
+    })?;
+    check_required_columns(&raw, schema).map_err(|message| err(header_line, None, message))?;
     let mut columns = Vec::with_capacity(schema.columns.len());
     for spec in &schema.columns {
         let cells = raw
@@ -186,80 +129,154 @@ pub fn read_csv(file: &str, bytes: &[u8], schema: &CsvSchema) -> Result<DataFram
                     format!("cannot read the column: {e}"),
                 )
             })?;
-        let cell_err =
-            |row: usize, message: String| err(Some(data_lines[row]), Some(&spec.name), message);
-        match spec.ty {
-            ColumnType::Number => {
-                let mut values = Vec::with_capacity(cells.len());
-                for (row, cell) in cells.iter().enumerate() {
-                    let text = cell.map(str::trim).unwrap_or("");
-                    if text.is_empty() {
-                        return Err(cell_err(
-                            row,
-                            format!("empty cell; expected a number in {}", unit_text(spec)),
-                        ));
-                    }
-                    let x: f64 = text.parse().map_err(|_| {
-                        cell_err(
-                            row,
-                            format!("`{text}` is not a number (expected {})", unit_text(spec)),
-                        )
-                    })?;
-                    if !x.is_finite() {
-                        return Err(cell_err(
-                            row,
-                            format!(
-                                "`{text}` is not finite; NaN and infinite values are not allowed"
-                            ),
-                        ));
-                    }
-                    if let Some(levels) = &spec.levels {
-                        let ok = levels.iter().any(|l| matches!(l, Level::Number(v) if (v - x).abs() <= 1e-9 * v.abs().max(1.0)));
-                        if !ok {
-                            return Err(cell_err(
-                                row,
-                                format!(
-                                    "{x} is not an allowed level; expected one of {}",
-                                    list(levels)
-                                ),
-                            ));
-                        }
-                    }
-                    values.push(x);
-                }
-                columns.push(Column::new(spec.name.as_str().into(), values));
-            }
-            ColumnType::Text => {
-                let mut values = Vec::with_capacity(cells.len());
-                for (row, cell) in cells.iter().enumerate() {
-                    let text = cell.map(str::trim).unwrap_or("");
-                    if text.is_empty() {
-                        return Err(cell_err(row, "empty cell; expected text".into()));
-                    }
-                    if let Some(levels) = &spec.levels {
-                        if !levels
-                            .iter()
-                            .any(|l| matches!(l, Level::Text(s) if *s == text))
-                        {
-                            return Err(cell_err(
-                                row,
-                                format!(
-                                    "`{text}` is not allowed; expected one of {}",
-                                    list(levels)
-                                ),
-                            ));
-                        }
-                    }
-                    values.push(text.to_owned());
-                }
-                columns.push(Column::new(spec.name.as_str().into(), values));
-            }
+        let column = match spec.ty {
+            ColumnType::Number => number_column(spec, &cells),
+            ColumnType::Text => text_column(spec, &cells),
         }
+        .map_err(|(row, message)| err(Some(data_lines[row]), Some(&spec.name), message))?;
+        columns.push(column);
     }
     let df = DataFrame::new(raw.height(), columns).map_err(|e| err(None, None, e.to_string()))?;
     check_unique_runs(&df, schema, &data_lines)
         .map_err(|(line, message)| err(line, None, message))?;
     Ok(df)
+}
+
+/// Why a file gives no frame of text cells.
+enum FrameError {
+    /// Not CSV, or not all its data lines parsed.
+    Unreadable(String),
+    /// A header and nothing else.
+    NoRows(String),
+}
+
+/// The file as a frame of text cells (`#` lines skipped), with one row per data
+/// line and at least one row.
+fn read_text_frame(
+    bytes: &[u8],
+    schema: &CsvSchema,
+    data_lines: usize,
+) -> Result<DataFrame, FrameError> {
+    let raw = CsvReadOptions::default()
+        .with_has_header(true)
+        .with_infer_schema_length(Some(0)) // every column as text: cells are checked below
+        .with_parse_options(CsvParseOptions::default().with_comment_prefix(Some("#")))
+        .into_reader_with_file_handle(Cursor::new(bytes.to_vec()))
+        .finish()
+        .map_err(|e| {
+            FrameError::Unreadable(format!(
+                "not a readable CSV file ({} expected): {e}",
+                schema.description
+            ))
+        })?;
+    if raw.height() != data_lines {
+        return Err(FrameError::Unreadable(format!(
+            "parsed {} rows but the file has {data_lines} data lines (unbalanced quotes?)",
+            raw.height(),
+        )));
+    }
+    if raw.height() == 0 {
+        return Err(FrameError::NoRows(
+            "the file has a header but no data rows".into(),
+        ));
+    }
+    Ok(raw)
+}
+
+/// Every column of the schema must be in the header (extra columns are allowed).
+fn check_required_columns(raw: &DataFrame, schema: &CsvSchema) -> Result<(), String> {
+    let present: Vec<String> = raw
+        .get_column_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let missing: Vec<&str> = schema
+        .columns
+        .iter()
+        .map(|c| c.name.as_str())
+        .filter(|n| !present.iter().any(|p| p == n))
+        .collect();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    Err(format!(
+        "missing required column(s) {} for {}; the header has: {}",
+        missing
+            .iter()
+            .map(|m| format!("`{m}`"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        schema.description,
+        present.join(", ")
+    ))
+}
+
+/// A number column: every cell a finite number, at one of the allowed levels if
+/// any; an error gives the data row (0-based) and the message.
+fn number_column(spec: &ColumnSpec, cells: &StringChunked) -> Result<Column, (usize, String)> {
+    let mut values = Vec::with_capacity(cells.len());
+    for (row, cell) in cells.iter().enumerate() {
+        let text = cell.map(str::trim).unwrap_or("");
+        if text.is_empty() {
+            return Err((
+                row,
+                format!("empty cell; expected a number in {}", unit_text(spec)),
+            ));
+        }
+        let x: f64 = text.parse().map_err(|_| {
+            (
+                row,
+                format!("`{text}` is not a number (expected {})", unit_text(spec)),
+            )
+        })?;
+        if !x.is_finite() {
+            return Err((
+                row,
+                format!("`{text}` is not finite; NaN and infinite values are not allowed"),
+            ));
+        }
+        if let Some(levels) = &spec.levels {
+            let ok = levels
+                .iter()
+                .any(|l| matches!(l, Level::Number(v) if (v - x).abs() <= 1e-9 * v.abs().max(1.0)));
+            if !ok {
+                return Err((
+                    row,
+                    format!(
+                        "{x} is not an allowed level; expected one of {}",
+                        list(levels)
+                    ),
+                ));
+            }
+        }
+        values.push(x);
+    }
+    Ok(Column::new(spec.name.as_str().into(), values))
+}
+
+/// A text column: every cell non-empty, one of the allowed levels if any; an
+/// error gives the data row (0-based) and the message.
+fn text_column(spec: &ColumnSpec, cells: &StringChunked) -> Result<Column, (usize, String)> {
+    let mut values = Vec::with_capacity(cells.len());
+    for (row, cell) in cells.iter().enumerate() {
+        let text = cell.map(str::trim).unwrap_or("");
+        if text.is_empty() {
+            return Err((row, "empty cell; expected text".into()));
+        }
+        if let Some(levels) = &spec.levels {
+            if !levels
+                .iter()
+                .any(|l| matches!(l, Level::Text(s) if *s == text))
+            {
+                return Err((
+                    row,
+                    format!("`{text}` is not allowed; expected one of {}", list(levels)),
+                ));
+            }
+        }
+        values.push(text.to_owned());
+    }
+    Ok(Column::new(spec.name.as_str().into(), values))
 }
 
 /// Rejects repeated runs (same key columns) with the lines of both.
