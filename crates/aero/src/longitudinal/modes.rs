@@ -200,6 +200,32 @@ pub fn modal_sweep(
     }
     let reference = model.parameter_reference;
     let tracked = track_modes(intensity_pct, |i| model.a_at(i - reference))?;
+    let roles = branch_roles(&tracked, intensity_pct[0])?;
+    let branches = roles
+        .iter()
+        .map(|&(k, role)| TrackedBranch {
+            role,
+            eigenvalues: tracked[k].iter().map(|m| m.eigenvalue).collect(),
+            shapes: tracked[k]
+                .iter()
+                .map(|m| mode_shape(m, &states, flight_speed_m_s))
+                .collect(),
+        })
+        .collect();
+    Ok(ModalSweep {
+        intensity_pct: intensity_pct.to_vec(),
+        branches,
+    })
+}
+
+/// The role of each tracked branch, short-period pair first: the pair of
+/// largest |λ| at the first intensity (`first_intensity_pct`, where it must be
+/// oscillatory), then the phugoid branch with the larger real part at the last
+/// intensity (the divergent one), then the other.
+fn branch_roles(
+    tracked: &[Vec<Mode>],
+    first_intensity_pct: f64,
+) -> Result<[(usize, ModeRole); 4], LongitudinalError> {
     let mut order: Vec<usize> = (0..tracked.len()).collect();
     // Largest |λ| first, then Im λ > 0 first (deterministic).
     order.sort_by(|&x, &y| {
@@ -211,8 +237,7 @@ pub fn modal_sweep(
         return Err(LongitudinalError::Modes {
             what: "modal sweep",
             message: format!(
-                "expected an oscillatory short-period pair at I = {} %, the largest roots are {} and {}",
-                intensity_pct[0],
+                "expected an oscillatory short-period pair at I = {first_intensity_pct} %, the largest roots are {} and {}",
                 start(0),
                 start(1)
             ),
@@ -232,27 +257,12 @@ pub fn modal_sweep(
             (order[3], order[2])
         }
     };
-    let roles = [
+    Ok([
         (order[0], ModeRole::ShortPeriod),
         (order[1], ModeRole::ShortPeriod),
         (divergent, ModeRole::PhugoidDivergent),
         (convergent, ModeRole::PhugoidConvergent),
-    ];
-    let branches = roles
-        .iter()
-        .map(|&(k, role)| TrackedBranch {
-            role,
-            eigenvalues: tracked[k].iter().map(|m| m.eigenvalue).collect(),
-            shapes: tracked[k]
-                .iter()
-                .map(|m| mode_shape(m, &states, flight_speed_m_s))
-                .collect(),
-        })
-        .collect();
-    Ok(ModalSweep {
-        intensity_pct: intensity_pct.to_vec(),
-        branches,
-    })
+    ])
 }
 
 /// d = (λa − λb)² for the phugoid pair of `a` (its two eigenvalues of smallest

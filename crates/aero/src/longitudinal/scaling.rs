@@ -378,6 +378,40 @@ pub fn scale_avl_model(
     conventions: &ScalingConventions,
 ) -> Result<AvlScaling, LongitudinalError> {
     let ix = LongitudinalStates::of(&avl.states)?;
+    check_trim_is_finite(trim)?;
+    let p = EntryExpressions::new(tunnel, trim, conventions);
+    let n = avl.n_states();
+    let mut a1 = Matrix::zeros(n, n);
+    let mut a2 = Matrix::zeros(n, n);
+    let mut entries = Vec::with_capacity(6);
+    for (row, col, p) in [
+        (ix.u, ix.u, p.p11),
+        (ix.u, ix.w, p.p12),
+        (ix.w, ix.u, p.p21),
+        (ix.w, ix.w, p.c22),
+        (ix.q, ix.u, p.p31),
+        (ix.q, ix.w, p.p32),
+    ] {
+        let entry = scaled_entry(avl, row, col, p)?;
+        a1[(row, col)] = entry.linear_coefficient;
+        a2[(row, col)] = entry.quadratic_coefficient;
+        entries.push(entry);
+    }
+    Ok(AvlScaling {
+        model: ParametricStateSpace {
+            states: avl.states.clone(),
+            inputs: avl.inputs.clone(),
+            parameter: Signal::new("turbulence_intensity", "%"),
+            parameter_reference: 0.0,
+            a: vec![avl.a.clone(), a1, a2],
+            b: vec![avl.b.clone()],
+        },
+        entries,
+    })
+}
+
+/// Every number of the trim state must be finite.
+fn check_trim_is_finite(trim: &TrimState) -> Result<(), LongitudinalError> {
     for (what, value) in [
         ("the trim angle of attack α0 [rad]", trim.alpha_rad),
         ("the mass time M [s]", trim.mass_time_s),
@@ -397,101 +431,110 @@ pub fn scale_avl_model(
             });
         }
     }
-    let (c, s) = (trim.alpha_rad.cos(), trim.alpha_rad.sin());
-    let (kappa_u, kappa_w) = match conventions.trim_velocity {
-        TrimVelocity::BodyComponents => (c, s),
-        TrimVelocity::FlightSpeedU0 => (1.0, s),
-    };
-    let units = conventions.slope_units;
-    let k = units.slope_factor();
-    let a = units.regression_alpha(trim.derivative_alpha_rad);
-    let (cl, cd, cm) = (&tunnel.lift, &tunnel.drag, &tunnel.pitching_moment);
+    Ok(())
+}
 
-    let cl_t = trim_polynomial(trim.lift_coefficient, cl);
-    let cd_t = trim_polynomial(trim.drag_coefficient, cd);
-    let cm_t = trim_polynomial(trim.pitching_moment_coefficient, cm);
-    let one = Quadratic::constant(1.0);
+/// The entry expressions P_ij(I) of the u and w columns (module documentation).
+struct EntryExpressions {
+    p11: Quadratic,
+    p12: Quadratic,
+    p21: Quadratic,
+    c22: Quadratic,
+    p31: Quadratic,
+    p32: Quadratic,
+}
 
-    // α slopes and the CD_α²·α term (per rad after the unit factor).
-    let (cl_alpha, cd_alpha, cm_alpha) = (
-        cl.alpha_per_deg * k,
-        cd.alpha_per_deg * k,
-        cm.alpha_per_deg * k,
-    );
-    let cd_alpha2_a = cd.alpha_squared_per_deg2 * a * k;
-    // α̇ derivatives at trim, Eq 6-32…6-34 brackets [C_α̇ + C_α–α̇·α0].
-    let [sl, sd, sm] = conventions.alpha_dot_coupling.signs();
-    let alpha_dot = |t: &CoefficientTerms| (t.alpha_dot_per_deg_s + t.alpha_alpha_dot * a) * k;
-    let (l_ad, d_ad, m_ad) = (sl * alpha_dot(cl), sd * alpha_dot(cd), sm * alpha_dot(cm));
+impl EntryExpressions {
+    /// P11…P32 from the Table 4-13 terms at the trim state, with the chosen
+    /// conventions.
+    fn new(
+        tunnel: &TunnelCoefficients,
+        trim: &TrimState,
+        conventions: &ScalingConventions,
+    ) -> Self {
+        let (c, s) = (trim.alpha_rad.cos(), trim.alpha_rad.sin());
+        let (kappa_u, kappa_w) = match conventions.trim_velocity {
+            TrimVelocity::BodyComponents => (c, s),
+            TrimVelocity::FlightSpeedU0 => (1.0, s),
+        };
+        let units = conventions.slope_units;
+        let k = units.slope_factor();
+        let a = units.regression_alpha(trim.derivative_alpha_rad);
+        let (cl, cd, cm) = (&tunnel.lift, &tunnel.drag, &tunnel.pitching_moment);
 
-    let g = 1.0 / (trim.mass_time_s + c * l_ad + s * d_ad);
-    let k_coupling = (s * l_ad - c * d_ad) * g;
-    let x_trim = cl_t * s - cd_t * c;
-    let p21 = cl_t * c + cd_t * s;
-    let x_cd_alpha2 = match conventions.x_alpha_form {
-        XAlphaForm::Thesis => 1.0,
-        XAlphaForm::Corrected => 2.0,
-    };
-    let x_alpha =
-        (one * cl_alpha + cd_t) * s + (cl_t - one * (cd_alpha + x_cd_alpha2 * cd_alpha2_a)) * c;
-    let z_alpha_c = match conventions.z_alpha_form {
-        ZAlphaForm::Thesis => (cd_t - one * cl_alpha) * c,
-        ZAlphaForm::Corrected => (one * cl_alpha + cd_t) * -c,
-    };
-    let z_alpha = z_alpha_c + (cl_t - one * (cd_alpha + 2.0 * cd_alpha2_a)) * s;
+        let cl_t = trim_polynomial(trim.lift_coefficient, cl);
+        let cd_t = trim_polynomial(trim.drag_coefficient, cd);
+        let cm_t = trim_polynomial(trim.pitching_moment_coefficient, cm);
+        let one = Quadratic::constant(1.0);
 
-    let p11 = x_trim - p21 * k_coupling;
-    let c22 = z_alpha * (0.5 / kappa_u) - p21 * kappa_w;
-    let p12 = x_trim * kappa_w + x_alpha * (0.5 / kappa_u) + c22 * k_coupling;
-    let p31 = cm_t - p21 * (m_ad * g);
-    let p32 = cm_t * kappa_w + one * (cm_alpha * 0.5 / kappa_u) + c22 * (m_ad * g);
+        // α slopes and the CD_α²·α term (per rad after the unit factor).
+        let (cl_alpha, cd_alpha, cm_alpha) = (
+            cl.alpha_per_deg * k,
+            cd.alpha_per_deg * k,
+            cm.alpha_per_deg * k,
+        );
+        let cd_alpha2_a = cd.alpha_squared_per_deg2 * a * k;
+        // α̇ derivatives at trim, Eq 6-32…6-34 brackets [C_α̇ + C_α–α̇·α0].
+        let [sl, sd, sm] = conventions.alpha_dot_coupling.signs();
+        let alpha_dot = |t: &CoefficientTerms| (t.alpha_dot_per_deg_s + t.alpha_alpha_dot * a) * k;
+        let (l_ad, d_ad, m_ad) = (sl * alpha_dot(cl), sd * alpha_dot(cd), sm * alpha_dot(cm));
 
-    let n = avl.n_states();
-    let mut a1 = Matrix::zeros(n, n);
-    let mut a2 = Matrix::zeros(n, n);
-    let mut entries = Vec::with_capacity(6);
-    for (row, col, p) in [
-        (ix.u, ix.u, p11),
-        (ix.u, ix.w, p12),
-        (ix.w, ix.u, p21),
-        (ix.w, ix.w, c22),
-        (ix.q, ix.u, p31),
-        (ix.q, ix.w, p32),
-    ] {
-        let [c0, c1, c2] = p.0;
-        let scale = p.0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        if !c0.is_finite() || c0.abs() <= 1e-12 * scale {
-            return Err(LongitudinalError::DegenerateEntry {
-                rate: avl.states[row].name.clone(),
-                state: avl.states[col].name.clone(),
-                c0,
-            });
+        let g = 1.0 / (trim.mass_time_s + c * l_ad + s * d_ad);
+        let k_coupling = (s * l_ad - c * d_ad) * g;
+        let x_trim = cl_t * s - cd_t * c;
+        let p21 = cl_t * c + cd_t * s;
+        let x_cd_alpha2 = match conventions.x_alpha_form {
+            XAlphaForm::Thesis => 1.0,
+            XAlphaForm::Corrected => 2.0,
+        };
+        let x_alpha =
+            (one * cl_alpha + cd_t) * s + (cl_t - one * (cd_alpha + x_cd_alpha2 * cd_alpha2_a)) * c;
+        let z_alpha_c = match conventions.z_alpha_form {
+            ZAlphaForm::Thesis => (cd_t - one * cl_alpha) * c,
+            ZAlphaForm::Corrected => (one * cl_alpha + cd_t) * -c,
+        };
+        let z_alpha = z_alpha_c + (cl_t - one * (cd_alpha + 2.0 * cd_alpha2_a)) * s;
+
+        let c22 = z_alpha * (0.5 / kappa_u) - p21 * kappa_w;
+        Self {
+            p11: x_trim - p21 * k_coupling,
+            p12: x_trim * kappa_w + x_alpha * (0.5 / kappa_u) + c22 * k_coupling,
+            p21,
+            c22,
+            p31: cm_t - p21 * (m_ad * g),
+            p32: cm_t * kappa_w + one * (cm_alpha * 0.5 / kappa_u) + c22 * (m_ad * g),
         }
-        let avl_value = avl.a[(row, col)];
-        let (r1, r2) = (c1 / c0, c2 / c0);
-        a1[(row, col)] = avl_value * r1;
-        a2[(row, col)] = avl_value * r2;
-        entries.push(ScaledEntry {
-            rate_of: avl.states[row].name.clone(),
+    }
+}
+
+/// Entry (row, col) of Eq 6-38 from its expression p = c0 + c1·I + c2·I²:
+/// A1 = A_AVL·c1/c0, A2 = A_AVL·c2/c0 (c0 must not vanish).
+fn scaled_entry(
+    avl: &StateSpace,
+    row: usize,
+    col: usize,
+    p: Quadratic,
+) -> Result<ScaledEntry, LongitudinalError> {
+    let [c0, c1, c2] = p.0;
+    let scale = p.0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !c0.is_finite() || c0.abs() <= 1e-12 * scale {
+        return Err(LongitudinalError::DegenerateEntry {
+            rate: avl.states[row].name.clone(),
             state: avl.states[col].name.clone(),
-            avl_value,
-            expression: [c0, c1, c2],
-            relative_linear_per_pct: r1,
-            relative_quadratic_per_pct2: r2,
-            linear_coefficient: a1[(row, col)],
-            quadratic_coefficient: a2[(row, col)],
+            c0,
         });
     }
-    Ok(AvlScaling {
-        model: ParametricStateSpace {
-            states: avl.states.clone(),
-            inputs: avl.inputs.clone(),
-            parameter: Signal::new("turbulence_intensity", "%"),
-            parameter_reference: 0.0,
-            a: vec![avl.a.clone(), a1, a2],
-            b: vec![avl.b.clone()],
-        },
-        entries,
+    let avl_value = avl.a[(row, col)];
+    let (r1, r2) = (c1 / c0, c2 / c0);
+    Ok(ScaledEntry {
+        rate_of: avl.states[row].name.clone(),
+        state: avl.states[col].name.clone(),
+        avl_value,
+        expression: [c0, c1, c2],
+        relative_linear_per_pct: r1,
+        relative_quadratic_per_pct2: r2,
+        linear_coefficient: avl_value * r1,
+        quadratic_coefficient: avl_value * r2,
     })
 }
 

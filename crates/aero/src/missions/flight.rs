@@ -246,6 +246,55 @@ pub struct PcClosedLoopFlight {
     root: MomentTrajectory,
 }
 
+/// The deterministic inputs of the closed loop: ψ_cmd(t) = `heading` for the
+/// command, 1 for the reference flight (which must be one of exactly two inputs).
+fn deterministic_inputs(
+    closed_loop: &ParametricStateSpace,
+    heading: &InputSignal,
+) -> Result<Vec<InputSignal>, FlightError> {
+    if closed_loop.inputs.len() != 2
+        || !closed_loop
+            .inputs
+            .iter()
+            .any(|s| s.name == REFERENCE_FLIGHT_INPUT)
+    {
+        return Err(FlightError::Setup(format!(
+            "closed loop inputs {:?}: expected the heading command and `{REFERENCE_FLIGHT_INPUT}`",
+            closed_loop
+                .inputs
+                .iter()
+                .map(|s| s.name.as_str())
+                .collect::<Vec<_>>()
+        )));
+    }
+    Ok(closed_loop
+        .inputs
+        .iter()
+        .map(|s| {
+            if s.name == REFERENCE_FLIGHT_INPUT {
+                InputSignal::Constant(1.0)
+            } else {
+                heading.clone()
+            }
+        })
+        .collect())
+}
+
+/// Indices of x_E, y_E and φ among `state_names`.
+fn path_state_indices(state_names: &[String]) -> Result<[usize; 3], ControlError> {
+    let index = |name: &str| {
+        state_names
+            .iter()
+            .position(|s| s == name)
+            .ok_or_else(|| ControlError::UnknownState(name.to_owned()))
+    };
+    Ok([
+        index(X_EARTH_STATE)?,
+        index(Y_EARTH_STATE)?,
+        index(ROLL_STATE)?,
+    ])
+}
+
 /// The expanded system on the grid and the moments of its states.
 struct PcPropagator {
     basis: Basis,
@@ -286,48 +335,13 @@ impl PcClosedLoopFlight {
             turbulence_mean_pct,
             turbulence_sd_pct,
         )?;
-        let inputs: Vec<InputSignal> = closed_loop
-            .inputs
-            .iter()
-            .map(|s| {
-                if s.name == REFERENCE_FLIGHT_INPUT {
-                    InputSignal::Constant(1.0)
-                } else {
-                    heading.clone()
-                }
-            })
-            .collect();
-        if closed_loop.inputs.len() != 2
-            || !closed_loop
-                .inputs
-                .iter()
-                .any(|s| s.name == REFERENCE_FLIGHT_INPUT)
-        {
-            return Err(FlightError::Setup(format!(
-                "closed loop inputs {:?}: expected the heading command and `{REFERENCE_FLIGHT_INPUT}`",
-                closed_loop
-                    .inputs
-                    .iter()
-                    .map(|s| s.name.as_str())
-                    .collect::<Vec<_>>()
-            )));
-        }
+        let inputs = deterministic_inputs(&closed_loop, &heading)?;
         let expanded = expand(&closed_loop, &basis, &parameter)?;
         let input_samples = DiscreteSimulation::sample_inputs(&inputs, &grid)?;
         let simulation =
             DiscreteSimulation::from_samples(&expanded.state_space, &input_samples, &grid)?;
         let state_names: Vec<String> = closed_loop.states.iter().map(|s| s.name.clone()).collect();
-        let index = |name: &str| {
-            state_names
-                .iter()
-                .position(|s| s == name)
-                .ok_or_else(|| ControlError::UnknownState(name.to_owned()))
-        };
-        let path_states = [
-            index(X_EARTH_STATE)?,
-            index(Y_EARTH_STATE)?,
-            index(ROLL_STATE)?,
-        ];
+        let path_states = path_state_indices(&state_names)?;
         let names: Vec<&str> = state_names.iter().map(String::as_str).collect();
         let initial_coefficients = initial
             .draw(&names, basis.n_terms())

@@ -7,7 +7,7 @@
 //! x_{k+1} = e^{A(Ĩ)Δt} x_k.
 
 use super::ParametricMcError;
-use mavpc_numerics::linsys::{eigen, expm, ParametricStateSpace, Signal, Vector};
+use mavpc_numerics::linsys::{eigen, expm, Matrix, ParametricStateSpace, Signal, Vector};
 use mavpc_numerics::statistics::MeanInterval;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -73,16 +73,7 @@ pub fn monte_carlo_parametric(
             parameter_samples.len()
         )));
     }
-    let mut unstable_samples = 0;
-    let transitions: Vec<mavpc_numerics::linsys::Matrix> = parameter_samples
-        .iter()
-        .map(|&p| {
-            let a = model.a_at(p);
-            let modes = eigen(&a).map_err(ParametricMcError::Numerical)?;
-            unstable_samples += usize::from(modes.iter().any(|m| m.eigenvalue.re > 0.0));
-            Ok(expm(&(a * step)))
-        })
-        .collect::<Result<_, ParametricMcError>>()?;
+    let (transitions, unstable_samples) = transitions(model, parameter_samples, step)?;
     // Time-major: every trajectory advanced one step at a time, so memory
     // grows with the number of samples, not with samples × steps.
     let mut states: Vec<Vector> = vec![initial_state.clone(); parameter_samples.len()];
@@ -109,45 +100,88 @@ pub fn monte_carlo_parametric(
                 *x = phi * &*x;
             }
         }
-        let per_state: Vec<(MeanInterval, f64, f64)> = (0..n)
-            .map(|i| {
-                let values: Vec<f64> = states.iter().map(|x| x[i]).collect();
-                let mi = MeanInterval::of(&values);
-                let third = values.iter().map(|v| (v - mi.mean).powi(3)).sum::<f64>() / m;
-                let skew = if mi.sd > 0.0 {
-                    third / mi.sd.powi(3)
-                } else {
-                    0.0
-                };
-                let outside = values
-                    .iter()
-                    .filter(|v| (*v - mi.mean).abs() > 3.0 * mi.sd)
-                    .count() as f64
-                    / m;
-                (mi, skew, outside)
-            })
+        let per_state: Vec<StateMoments> = (0..n)
+            .map(|i| StateMoments::of(&states.iter().map(|x| x[i]).collect::<Vec<f64>>()))
             .collect();
-        out.mean.push(per_state.iter().map(|s| s.0.mean).collect());
-        out.mean_half_width_95
-            .push(per_state.iter().map(|s| s.0.half_width_95).collect());
-        out.sd.push(per_state.iter().map(|s| s.0.sd).collect());
-        out.sd_lower_95.push(
-            per_state
-                .iter()
-                .map(|s| s.0.sd * ((m - 1.0) / chi_high).sqrt())
-                .collect(),
-        );
-        out.sd_upper_95.push(
-            per_state
-                .iter()
-                .map(|s| s.0.sd * ((m - 1.0) / chi_low).sqrt())
-                .collect(),
-        );
-        out.skewness.push(per_state.iter().map(|s| s.1).collect());
-        out.fraction_outside_3sd
-            .push(per_state.iter().map(|s| s.2).collect());
+        out.push_time(&per_state, chi_low, chi_high);
     }
     Ok(out)
+}
+
+/// The one-step transition e^{A(Ĩ)Δt} of every sample, and how many samples
+/// have an unstable A(Ĩ).
+fn transitions(
+    model: &ParametricStateSpace,
+    parameter_samples: &[f64],
+    step: f64,
+) -> Result<(Vec<Matrix>, usize), ParametricMcError> {
+    let mut unstable_samples = 0;
+    let transitions = parameter_samples
+        .iter()
+        .map(|&p| {
+            let a = model.a_at(p);
+            let modes = eigen(&a).map_err(ParametricMcError::Numerical)?;
+            unstable_samples += usize::from(modes.iter().any(|m| m.eigenvalue.re > 0.0));
+            Ok(expm(&(a * step)))
+        })
+        .collect::<Result<_, ParametricMcError>>()?;
+    Ok((transitions, unstable_samples))
+}
+
+/// The moments of one state over the samples at one time.
+struct StateMoments {
+    /// Mean with its 95 % interval, and the sd.
+    interval: MeanInterval,
+    skewness: f64,
+    /// Fraction of samples outside mean ± 3 sd.
+    outside_3sd: f64,
+}
+
+impl StateMoments {
+    fn of(values: &[f64]) -> Self {
+        let m = values.len() as f64;
+        let interval = MeanInterval::of(values);
+        let third = values
+            .iter()
+            .map(|v| (v - interval.mean).powi(3))
+            .sum::<f64>()
+            / m;
+        let skewness = if interval.sd > 0.0 {
+            third / interval.sd.powi(3)
+        } else {
+            0.0
+        };
+        let outside_3sd = values
+            .iter()
+            .filter(|v| (*v - interval.mean).abs() > 3.0 * interval.sd)
+            .count() as f64
+            / m;
+        Self {
+            interval,
+            skewness,
+            outside_3sd,
+        }
+    }
+}
+
+impl MonteCarloMoments {
+    /// Appends one time's moments; the sd interval uses the chi-square
+    /// quantiles `chi_low` (2.5 %) and `chi_high` (97.5 %) of n − 1 degrees of freedom.
+    fn push_time(&mut self, per_state: &[StateMoments], chi_low: f64, chi_high: f64) {
+        let m = self.n_samples as f64;
+        let column =
+            |f: &dyn Fn(&StateMoments) -> f64| -> Vec<f64> { per_state.iter().map(f).collect() };
+        self.mean.push(column(&|s| s.interval.mean));
+        self.mean_half_width_95
+            .push(column(&|s| s.interval.half_width_95));
+        self.sd.push(column(&|s| s.interval.sd));
+        self.sd_lower_95
+            .push(column(&|s| s.interval.sd * ((m - 1.0) / chi_high).sqrt()));
+        self.sd_upper_95
+            .push(column(&|s| s.interval.sd * ((m - 1.0) / chi_low).sqrt()));
+        self.skewness.push(column(&|s| s.skewness));
+        self.fraction_outside_3sd.push(column(&|s| s.outside_3sd));
+    }
 }
 
 /// How well reference moments (e.g. polynomial chaos) agree with the Monte

@@ -79,19 +79,7 @@ pub fn scheduled_intensity_run(
     config: &ScheduledConfig,
 ) -> Result<ScheduledResult, ParametricMcError> {
     let n = model.states.len();
-    if config.gust_entry.shape() != (n, 2) {
-        return Err(ParametricMcError::Dimension(format!(
-            "gust_entry is {}×{}, expected {n}×2 for (u_g, w_g)",
-            config.gust_entry.nrows(),
-            config.gust_entry.ncols()
-        )));
-    }
-    if !(config.gust_step > 0.0 && config.duration > config.burn_in && config.burn_in >= 0.0) {
-        return Err(ParametricMcError::Invalid(format!(
-            "expected gust_step > 0 and duration > burn_in ≥ 0, got {}, {}, {}",
-            config.gust_step, config.duration, config.burn_in
-        )));
-    }
+    check_config(config, n)?;
     let turbulence = config.turbulence.validated()?;
     let u_filter =
         DiscreteShapingFilter::new(&turbulence.longitudinal_filter()?, config.gust_step)?;
@@ -122,9 +110,7 @@ pub fn scheduled_intensity_run(
     let n_steps = (config.duration / step).round() as usize;
     let mut x_scheduled = Vector::zeros(n);
     let mut x_frozen = Vector::zeros(n);
-    let (mut sum_s, mut sum_f) = (Vector::zeros(n), Vector::zeros(n));
-    let (mut sq_s, mut sq_f) = (Vector::zeros(n), Vector::zeros(n));
-    let (mut i_sum, mut i_sq, mut count) = (0.0, 0.0, 0usize);
+    let mut statistics = SideBySideStatistics::new(n);
     let mut history = ScheduledHistory::default();
     let mut start = sample(false);
     for k in 0..n_steps {
@@ -146,48 +132,122 @@ pub fn scheduled_intensity_run(
         });
         let time = (k + 1) as f64 * step;
         if time > config.burn_in {
-            sum_s += &x_scheduled;
-            sum_f += &x_frozen;
-            sq_s += x_scheduled.component_mul(&x_scheduled);
-            sq_f += x_frozen.component_mul(&x_frozen);
-            i_sum += end.1;
-            i_sq += end.1 * end.1;
-            count += 1;
+            statistics.add(&x_scheduled, &x_frozen, end.1);
         }
         if config.record_every > 0 && k % config.record_every == 0 {
-            history.time.push(time);
-            history.intensity_pct.push(end.1);
-            history
-                .scheduled
-                .push(x_scheduled.iter().copied().collect());
-            history.frozen.push(x_frozen.iter().copied().collect());
+            history.record(time, end.1, &x_scheduled, &x_frozen);
         }
         start = end;
     }
-    let c = count as f64;
-    let sd = |sum: &Vector, sq: &Vector| -> Vec<f64> {
-        (0..n)
-            .map(|i| (sq[i] / c - (sum[i] / c).powi(2)).max(0.0).sqrt())
-            .collect()
-    };
-    let (rms_scheduled, rms_frozen) = (sd(&sum_s, &sq_s), sd(&sum_f, &sq_f));
-    let i_mean = i_sum / c;
-    Ok(ScheduledResult {
-        states: model.states.clone(),
-        nominal_intensity_pct: nominal,
-        intensity_mean_pct: i_mean,
-        intensity_relative_sd: (i_sq / c - i_mean * i_mean).max(0.0).sqrt() / nominal,
-        predicted_intensity_relative_sd: 0.5
-            * (turbulence.scale_u / turbulence.airspeed / config.averaging_time).sqrt(),
-        eta: rms_scheduled
-            .iter()
-            .zip(&rms_frozen)
-            .map(|(s, f)| s / f)
-            .collect(),
-        rms_scheduled,
-        rms_frozen,
-        history,
-    })
+    Ok(statistics.finish(model, &turbulence, config.averaging_time, nominal, history))
+}
+
+/// The gust entry must be n × 2 and the times ordered.
+fn check_config(config: &ScheduledConfig, n: usize) -> Result<(), ParametricMcError> {
+    if config.gust_entry.shape() != (n, 2) {
+        return Err(ParametricMcError::Dimension(format!(
+            "gust_entry is {}×{}, expected {n}×2 for (u_g, w_g)",
+            config.gust_entry.nrows(),
+            config.gust_entry.ncols()
+        )));
+    }
+    if !(config.gust_step > 0.0 && config.duration > config.burn_in && config.burn_in >= 0.0) {
+        return Err(ParametricMcError::Invalid(format!(
+            "expected gust_step > 0 and duration > burn_in ≥ 0, got {}, {}, {}",
+            config.gust_step, config.duration, config.burn_in
+        )));
+    }
+    Ok(())
+}
+
+/// Running sums of the scheduled and frozen states and of the intensity
+/// estimate after the burn-in.
+struct SideBySideStatistics {
+    sum_scheduled: Vector,
+    sum_frozen: Vector,
+    squares_scheduled: Vector,
+    squares_frozen: Vector,
+    i_sum: f64,
+    i_sq: f64,
+    count: usize,
+}
+
+impl SideBySideStatistics {
+    fn new(n: usize) -> Self {
+        Self {
+            sum_scheduled: Vector::zeros(n),
+            sum_frozen: Vector::zeros(n),
+            squares_scheduled: Vector::zeros(n),
+            squares_frozen: Vector::zeros(n),
+            i_sum: 0.0,
+            i_sq: 0.0,
+            count: 0,
+        }
+    }
+
+    fn add(&mut self, scheduled: &Vector, frozen: &Vector, intensity_pct: f64) {
+        self.sum_scheduled += scheduled;
+        self.sum_frozen += frozen;
+        self.squares_scheduled += scheduled.component_mul(scheduled);
+        self.squares_frozen += frozen.component_mul(frozen);
+        self.i_sum += intensity_pct;
+        self.i_sq += intensity_pct * intensity_pct;
+        self.count += 1;
+    }
+
+    /// The run's result: Ī = `nominal` (%), the intensity statistics against
+    /// their prediction ½√(τ_u/T) for averaging time T, and η per state.
+    fn finish(
+        self,
+        model: &ParametricStateSpace,
+        turbulence: &DrydenTurbulence,
+        averaging_time: f64,
+        nominal: f64,
+        history: ScheduledHistory,
+    ) -> ScheduledResult {
+        let c = self.count as f64;
+        let (rms_scheduled, rms_frozen) = self.rms();
+        let i_mean = self.i_sum / c;
+        ScheduledResult {
+            states: model.states.clone(),
+            nominal_intensity_pct: nominal,
+            intensity_mean_pct: i_mean,
+            intensity_relative_sd: (self.i_sq / c - i_mean * i_mean).max(0.0).sqrt() / nominal,
+            predicted_intensity_relative_sd: 0.5
+                * (turbulence.scale_u / turbulence.airspeed / averaging_time).sqrt(),
+            eta: rms_scheduled
+                .iter()
+                .zip(&rms_frozen)
+                .map(|(s, f)| s / f)
+                .collect(),
+            rms_scheduled,
+            rms_frozen,
+            history,
+        }
+    }
+
+    /// Standard deviations of the scheduled and frozen states.
+    fn rms(&self) -> (Vec<f64>, Vec<f64>) {
+        let c = self.count as f64;
+        let sd = |sum: &Vector, sq: &Vector| -> Vec<f64> {
+            (0..sum.len())
+                .map(|i| (sq[i] / c - (sum[i] / c).powi(2)).max(0.0).sqrt())
+                .collect()
+        };
+        (
+            sd(&self.sum_scheduled, &self.squares_scheduled),
+            sd(&self.sum_frozen, &self.squares_frozen),
+        )
+    }
+}
+
+impl ScheduledHistory {
+    fn record(&mut self, time: f64, intensity_pct: f64, scheduled: &Vector, frozen: &Vector) {
+        self.time.push(time);
+        self.intensity_pct.push(intensity_pct);
+        self.scheduled.push(scheduled.iter().copied().collect());
+        self.frozen.push(frozen.iter().copied().collect());
+    }
 }
 
 #[cfg(test)]
