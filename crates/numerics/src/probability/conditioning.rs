@@ -193,6 +193,51 @@ impl PoiDistribution {
         let boxes = self.resolve(region, variables)?;
         let n = variables.len();
         let k_max = n_moments.max(2);
+        let sums = self.region_sums(&boxes, n, k_max);
+        let probability = sums.probability;
+        if probability.is_nan() || probability <= min_probability {
+            return Err(ProbabilityError::NegligibleEvent { probability });
+        }
+        let standardized: Vec<Vec<f64>> = sums
+            .marginal
+            .iter()
+            .map(|m| m.iter().map(|v| v / probability).collect())
+            .collect();
+        let (center, scale) = (&sums.center, &sums.scale);
+        let mean: Vec<f64> = (0..n)
+            .map(|j| center[j] + scale[j] * standardized[j][1])
+            .collect();
+        let central_moments: Vec<Vec<f64>> = (0..n)
+            .map(|j| physical_central_moments(&standardized[j], scale[j], k_max))
+            .collect();
+        let mut covariance = Matrix::zeros(n, n);
+        for j in 0..n {
+            covariance[(j, j)] = central_moments[j][0];
+            for l in (j + 1)..n {
+                let e = sums.cross[(j, l)] / probability;
+                let v = scale[j] * scale[l] * (e - standardized[j][1] * standardized[l][1]);
+                covariance[(j, l)] = v;
+                covariance[(l, j)] = v;
+            }
+        }
+        let t_mean = sums.time_moments[0] / probability;
+        Ok(ConditionedState {
+            x_poi_m: self.crossing.x_poi_m,
+            probability,
+            restart_time_s: t_mean,
+            restart_time_sd_s: (sums.time_moments[1] / probability - t_mean * t_mean)
+                .max(0.0)
+                .sqrt(),
+            variables: variables.to_vec(),
+            mean,
+            covariance,
+            central_moments,
+        })
+    }
+
+    /// The unnormalized moment sums over the components and `boxes` of the n
+    /// variables, each standardized by its reference scale, to order `k_max`.
+    fn region_sums(&self, boxes: &[ResolvedBox], n: usize, k_max: usize) -> RegionSums {
         let degrees: Vec<usize> = (0..n)
             .map(|j| {
                 self.components
@@ -205,100 +250,27 @@ impl PoiDistribution {
         let max_degree = degrees.iter().copied().max().unwrap_or(1);
         let order = max_degree * k_max;
         let (center, scale) = self.reference_scales(n);
-
-        let mut probability = 0.0;
-        let mut time_moments = [0.0; 2];
-        let mut marginal = vec![vec![0.0; k_max + 1]; n];
-        let mut cross = Matrix::zeros(n, n);
+        let mut sums = RegionSums {
+            probability: 0.0,
+            time_moments: [0.0; 2],
+            marginal: vec![vec![0.0; k_max + 1]; n],
+            cross: Matrix::zeros(n, n),
+            center,
+            scale,
+        };
         for c in &self.components {
             let s = &self.states[c.time_index];
-            let t = s.time_s;
             let polys: Vec<Vec<f64>> = (0..n)
-                .map(|j| standardized_polynomial(s, j, center[j], scale[j]))
+                .map(|j| standardized_polynomial(s, j, sums.center[j], sums.scale[j]))
                 .collect();
-            for b in &boxes {
+            for b in boxes {
                 let tr = truncation(s, c, b, order);
-                let p = tr.table[0][0];
-                if p == 0.0 {
-                    continue;
-                }
-                probability += c.weight * p;
-                time_moments[0] += c.weight * p * t;
-                time_moments[1] += c.weight * p * t * t;
-                let forms: Vec<LatentForm> = (0..n).map(|j| tr.latent_form(j)).collect();
-                for j in 0..n {
-                    let latent =
-                        forms[j].moments(&tr.table, polys[j].len().saturating_sub(1) * k_max);
-                    let mut power = vec![1.0];
-                    for (k, acc) in marginal[j].iter_mut().enumerate() {
-                        if k > 0 {
-                            power = poly_mul_1d(&power, &polys[j]);
-                        }
-                        *acc +=
-                            c.weight * power.iter().zip(&latent).map(|(a, m)| a * m).sum::<f64>();
-                    }
-                }
-                for j in 0..n {
-                    for l in (j + 1)..n {
-                        let m = pair_moment(&forms[j], &forms[l], &tr, &polys[j], &polys[l]);
-                        cross[(j, l)] += c.weight * m;
-                    }
+                if tr.table[0][0] != 0.0 {
+                    sums.add(c, s.time_s, &tr, &polys, k_max);
                 }
             }
         }
-        if probability.is_nan() || probability <= min_probability {
-            return Err(ProbabilityError::NegligibleEvent { probability });
-        }
-        let standardized: Vec<Vec<f64>> = marginal
-            .iter()
-            .map(|m| m.iter().map(|v| v / probability).collect())
-            .collect();
-        let mean: Vec<f64> = (0..n)
-            .map(|j| center[j] + scale[j] * standardized[j][1])
-            .collect();
-        let central_moments: Vec<Vec<f64>> = (0..n)
-            .map(|j| {
-                let m = &standardized[j];
-                (2..=k_max)
-                    .map(|k| {
-                        let c: f64 = (0..=k)
-                            .map(|r| binomial(k, r) * m[r] * (-m[1]).powi((k - r) as i32))
-                            .sum();
-                        // Round-off can leave an exactly-conditioned variable (x = x_POI)
-                        // with a variance of −1e-17; variances are clamped at zero.
-                        let value = c * scale[j].powi(k as i32);
-                        if k == 2 {
-                            value.max(0.0)
-                        } else {
-                            value
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        let mut covariance = Matrix::zeros(n, n);
-        for j in 0..n {
-            covariance[(j, j)] = central_moments[j][0];
-            for l in (j + 1)..n {
-                let e = cross[(j, l)] / probability;
-                let v = scale[j] * scale[l] * (e - standardized[j][1] * standardized[l][1]);
-                covariance[(j, l)] = v;
-                covariance[(l, j)] = v;
-            }
-        }
-        let t_mean = time_moments[0] / probability;
-        Ok(ConditionedState {
-            x_poi_m: self.crossing.x_poi_m,
-            probability,
-            restart_time_s: t_mean,
-            restart_time_sd_s: (time_moments[1] / probability - t_mean * t_mean)
-                .max(0.0)
-                .sqrt(),
-            variables: variables.to_vec(),
-            mean,
-            covariance,
-            central_moments,
-        })
+        sums
     }
 
     /// Mixture mean and standard deviation of each variable's (unconditioned)
@@ -325,6 +297,70 @@ impl PoiDistribution {
             .collect();
         (center, scale)
     }
+}
+
+/// Sums over the components and boxes of a region: its probability, the first
+/// two moments of the crossing time, the marginal moments E[x̃_j^k] and the
+/// cross moments E[x̃_j x̃_l] (j < l) of the standardized variables
+/// x̃ = (x − center)/scale, each weighted by the probability (not yet
+/// normalized).
+struct RegionSums {
+    probability: f64,
+    time_moments: [f64; 2],
+    /// [variable][k], k = 0..=k_max.
+    marginal: Vec<Vec<f64>>,
+    cross: Matrix,
+    center: Vec<f64>,
+    scale: Vec<f64>,
+}
+
+impl RegionSums {
+    /// Adds one component's truncation `tr` to one box (crossing time `t`);
+    /// `polys` are the standardized physical polynomials of the latent variables.
+    fn add(&mut self, c: &Component, t: f64, tr: &Truncation, polys: &[Vec<f64>], k_max: usize) {
+        let n = polys.len();
+        let p = tr.table[0][0];
+        self.probability += c.weight * p;
+        self.time_moments[0] += c.weight * p * t;
+        self.time_moments[1] += c.weight * p * t * t;
+        let forms: Vec<LatentForm> = (0..n).map(|j| tr.latent_form(j)).collect();
+        for j in 0..n {
+            let latent = forms[j].moments(&tr.table, polys[j].len().saturating_sub(1) * k_max);
+            let mut power = vec![1.0];
+            for (k, acc) in self.marginal[j].iter_mut().enumerate() {
+                if k > 0 {
+                    power = poly_mul_1d(&power, &polys[j]);
+                }
+                *acc += c.weight * power.iter().zip(&latent).map(|(a, m)| a * m).sum::<f64>();
+            }
+        }
+        for j in 0..n {
+            for l in (j + 1)..n {
+                let m = pair_moment(&forms[j], &forms[l], tr, &polys[j], &polys[l]);
+                self.cross[(j, l)] += c.weight * m;
+            }
+        }
+    }
+}
+
+/// Central moments of orders 2..=k_max of a variable in physical units, from
+/// its raw moments `m` (m[k] = E[x̃^k]) of the standardized x̃ = (x − c)/scale.
+fn physical_central_moments(m: &[f64], scale: f64, k_max: usize) -> Vec<f64> {
+    (2..=k_max)
+        .map(|k| {
+            let c: f64 = (0..=k)
+                .map(|r| binomial(k, r) * m[r] * (-m[1]).powi((k - r) as i32))
+                .sum();
+            // Round-off can leave an exactly-conditioned variable (x = x_POI)
+            // with a variance of −1e-17; variances are clamped at zero.
+            let value = c * scale.powi(k as i32);
+            if k == 2 {
+                value.max(0.0)
+            } else {
+                value
+            }
+        })
+        .collect()
 }
 
 fn transform_degree(s: &ReconstructedState, j: usize) -> usize {

@@ -82,40 +82,7 @@ pub fn match_hermite_coefficients(
         .collect();
     let n_unknowns = k_max - 1; // d_1..d_{K−1}
     let quadrature = HermiteQuadrature::new(n_unknowns, k_max);
-    let mut d = DVector::<f64>::zeros(n_unknowns);
-    d[0] = 1.0;
-    let mut residual = quadrature.residual(&d, &targets);
-    let mut lambda = 1e-3;
-    for _ in 0..MAX_ITERATIONS {
-        if residual.amax() < EXACT_TOLERANCE * 1e-2 {
-            break;
-        }
-        let jac = quadrature.jacobian(&d);
-        let jtj = jac.transpose() * &jac;
-        let jtr = jac.transpose() * &residual;
-        let mut improved = false;
-        for _ in 0..30 {
-            let damped =
-                &jtj + DMatrix::from_diagonal(&jtj.diagonal().map(|v| lambda * v.max(1e-12)));
-            let Some(step) = damped.lu().solve(&jtr) else {
-                lambda *= 10.0;
-                continue;
-            };
-            let trial = &d - step;
-            let trial_residual = quadrature.residual(&trial, &targets);
-            if trial_residual.norm() < residual.norm() {
-                d = trial;
-                residual = trial_residual;
-                lambda = (lambda * 0.3).max(1e-12);
-                improved = true;
-                break;
-            }
-            lambda *= 10.0;
-        }
-        if !improved {
-            break;
-        }
-    }
+    let (d, residual) = standardized_fit(&quadrature, &targets, n_unknowns);
     let flip = match germ_covariance {
         Some(c) if c != 0.0 => (d[0] < 0.0) != (c < 0.0),
         _ => d[0] < 0.0,
@@ -133,6 +100,50 @@ pub fn match_hermite_coefficients(
         max_standardized_error: max_err.max(variance_err),
         exact: max_err.max(variance_err) < EXACT_TOLERANCE,
     })
+}
+
+/// Levenberg–Marquardt from d = (1, 0, …) on the standardized moment
+/// residual: the standardized coefficients d_1..d_{K−1} and their residual.
+fn standardized_fit(
+    quadrature: &HermiteQuadrature,
+    targets: &[f64],
+    n_unknowns: usize,
+) -> (DVector<f64>, DVector<f64>) {
+    let mut d = DVector::<f64>::zeros(n_unknowns);
+    d[0] = 1.0;
+    let mut residual = quadrature.residual(&d, targets);
+    let mut lambda = 1e-3;
+    for _ in 0..MAX_ITERATIONS {
+        if residual.amax() < EXACT_TOLERANCE * 1e-2 {
+            break;
+        }
+        let jac = quadrature.jacobian(&d);
+        let jtj = jac.transpose() * &jac;
+        let jtr = jac.transpose() * &residual;
+        let mut improved = false;
+        for _ in 0..30 {
+            let damped =
+                &jtj + DMatrix::from_diagonal(&jtj.diagonal().map(|v| lambda * v.max(1e-12)));
+            let Some(step) = damped.lu().solve(&jtr) else {
+                lambda *= 10.0;
+                continue;
+            };
+            let trial = &d - step;
+            let trial_residual = quadrature.residual(&trial, targets);
+            if trial_residual.norm() < residual.norm() {
+                d = trial;
+                residual = trial_residual;
+                lambda = (lambda * 0.3).max(1e-12);
+                improved = true;
+                break;
+            }
+            lambda *= 10.0;
+        }
+        if !improved {
+            break;
+        }
+    }
+    (d, residual)
 }
 
 /// Values He_0(x)..He_n(x) (He_{k+1} = x He_k − k He_{k−1}).

@@ -255,13 +255,7 @@ pub fn fit_response_surface(
 ) -> Result<ResponseSurfaceFit, RegressionError> {
     let terms = surface.full_quadratic_terms();
     let keys: Vec<String> = terms.iter().map(|t| surface.term_key(t)).collect();
-    let forced: Vec<Term> = match &options.forced {
-        ForcedTerms::MainEffects => terms.iter().filter(|t| t.degree() == 1).cloned().collect(),
-        ForcedTerms::Keys(list) => list
-            .iter()
-            .map(|k| surface.parse_term(k))
-            .collect::<Result<_, _>>()?,
-    };
+    let forced = forced_terms(surface, &terms, &options.forced)?;
     let removable: Vec<bool> = terms
         .iter()
         .map(|t| t.degree() > 0 && !forced.contains(t))
@@ -278,24 +272,7 @@ pub fn fit_response_surface(
     let transform = surface.coding_transform(&retained)?;
     let natural_values = transform.to_natural(&final_fit.coefficients)?;
     let natural_covariance = transform.covariance_to_natural(&final_fit.covariance)?;
-    let natural = selection
-        .retained_columns
-        .iter()
-        .enumerate()
-        .map(|(i, &j)| {
-            let standard_error = natural_covariance[(i, i)].sqrt();
-            let t_value = natural_values[i] / standard_error;
-            TermEstimate {
-                term: keys[j].clone(),
-                statistics: TermStatistics {
-                    estimate: natural_values[i],
-                    standard_error,
-                    t_value,
-                    p_value: two_sided_p_value(t_value, final_fit.residual_dof),
-                },
-            }
-        })
-        .collect();
+    let natural = natural_estimates(&keys, &selection, &natural_values, &natural_covariance);
     let coded = selection
         .retained_columns
         .iter()
@@ -319,37 +296,7 @@ pub fn fit_response_surface(
         })
         .collect();
     let significance = (0..terms.len())
-        .map(|j| {
-            let full_model = TermStatistics::of(&selection.full_fit, j);
-            match selection.retained_columns.iter().position(|&c| c == j) {
-                Some(i) => TermSignificance {
-                    term: keys[j].clone(),
-                    decision: if removable[j] {
-                        TermDecision::Retained
-                    } else {
-                        TermDecision::Forced
-                    },
-                    elimination_step: None,
-                    full_model,
-                    at_decision: TermStatistics::of(final_fit, i),
-                    natural_estimate: Some(natural_values[i]),
-                },
-                None => {
-                    let step = steps
-                        .iter()
-                        .find(|s| s.term == keys[j])
-                        .expect("every removed column has an elimination step");
-                    TermSignificance {
-                        term: keys[j].clone(),
-                        decision: TermDecision::Dropped,
-                        elimination_step: Some(step.step),
-                        full_model,
-                        at_decision: step.statistics,
-                        natural_estimate: None,
-                    }
-                }
-            }
-        })
+        .map(|j| term_significance(j, &keys, &removable, &selection, &natural_values, &steps))
         .collect();
 
     Ok(ResponseSurfaceFit {
@@ -368,6 +315,88 @@ pub fn fit_response_surface(
         steps,
         significance,
     })
+}
+
+/// The retained terms in natural units: estimates `natural_values` (retained
+/// order) with standard errors from `natural_covariance`, t and p values.
+fn natural_estimates(
+    keys: &[String],
+    selection: &BackwardElimination,
+    natural_values: &[f64],
+    natural_covariance: &Matrix,
+) -> Vec<TermEstimate> {
+    selection
+        .retained_columns
+        .iter()
+        .enumerate()
+        .map(|(i, &j)| {
+            let standard_error = natural_covariance[(i, i)].sqrt();
+            let t_value = natural_values[i] / standard_error;
+            TermEstimate {
+                term: keys[j].clone(),
+                statistics: TermStatistics {
+                    estimate: natural_values[i],
+                    standard_error,
+                    t_value,
+                    p_value: two_sided_p_value(t_value, selection.final_fit.residual_dof),
+                },
+            }
+        })
+        .collect()
+}
+
+/// The terms backward elimination may not drop: the main effects, or the listed keys.
+fn forced_terms(
+    surface: &ResponseSurface,
+    terms: &[Term],
+    forced: &ForcedTerms,
+) -> Result<Vec<Term>, RegressionError> {
+    match forced {
+        ForcedTerms::MainEffects => Ok(terms.iter().filter(|t| t.degree() == 1).cloned().collect()),
+        ForcedTerms::Keys(list) => list.iter().map(|k| surface.parse_term(k)).collect(),
+    }
+}
+
+/// The fate of term (column) `j` of the full model: forced or retained, with
+/// its final-model statistics and natural-unit estimate (`natural_values`, in
+/// retained order), or dropped, with its statistics at the elimination step.
+fn term_significance(
+    j: usize,
+    keys: &[String],
+    removable: &[bool],
+    selection: &BackwardElimination,
+    natural_values: &[f64],
+    steps: &[TermEliminationStep],
+) -> TermSignificance {
+    let full_model = TermStatistics::of(&selection.full_fit, j);
+    match selection.retained_columns.iter().position(|&c| c == j) {
+        Some(i) => TermSignificance {
+            term: keys[j].clone(),
+            decision: if removable[j] {
+                TermDecision::Retained
+            } else {
+                TermDecision::Forced
+            },
+            elimination_step: None,
+            full_model,
+            at_decision: TermStatistics::of(&selection.final_fit, i),
+            natural_estimate: Some(natural_values[i]),
+        },
+        None => {
+            let step = steps
+                .iter()
+                .find(|s| s.term == keys[j])
+                .expect("every removed column has an elimination step");
+            TermSignificance {
+                term: keys[j].clone(),
+                decision: TermDecision::Dropped,
+                elimination_step: Some(step.step),
+                full_model,
+                at_decision: step.statistics,
+                natural_estimate: None,
+            }
+        }
+    }
 }
 
 #[cfg(test)]
