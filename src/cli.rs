@@ -2,7 +2,7 @@
 
 use mavpc_engine::{
     default_reporter, Accepts, ConfigError, Engine, Freshness, Outcome, Pipeline, Publish,
-    Registry, RunOptions, Source,
+    Registry, RunOptions, Source, StepInstance, StepKind,
 };
 
 use clap::{Parser, Subcommand};
@@ -186,42 +186,13 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
             dry_run,
         } => {
             let pipeline = Pipeline::load(&pipeline, registry)?;
-            let engine = Engine::new(&pipeline);
-            if dry_run {
-                print_status(&pipeline, &engine.status(&force, force_all)?, "would run");
-                return Ok(ExitCode::SUCCESS);
-            }
             let options = RunOptions {
                 only,
                 force,
                 force_all,
                 jobs: jobs.unwrap_or(0),
             };
-            let summary = engine.run(&options, default_reporter().as_ref())?;
-            let count =
-                |f: fn(&Outcome) -> bool| summary.outcomes.iter().filter(|(_, o)| f(o)).count();
-            let ran = count(|o| matches!(o, Outcome::Ran { .. }));
-            let cached = count(|o| matches!(o, Outcome::Cached));
-            let failed = summary.failed();
-            println!(
-                "{ran} ran, {cached} cached{}; provenance in {}",
-                if failed.is_empty() {
-                    String::new()
-                } else {
-                    format!(", {} failed or skipped", failed.len())
-                },
-                summary.manifest.display()
-            );
-            for (name, outcome) in &summary.outcomes {
-                if let Outcome::Failed { message } = outcome {
-                    eprintln!("error: step `{name}` failed: {message}");
-                }
-            }
-            Ok(if failed.is_empty() {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::from(1)
-            })
+            run(&pipeline, &options, dry_run)
         }
         Command::Status { pipeline } => {
             let pipeline = Pipeline::load(&pipeline, registry)?;
@@ -277,6 +248,44 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
     }
 }
 
+/// `mavpc run`: runs the pipeline (or says what would run) and summarizes the
+/// outcome; exit code 1 if a step failed or was skipped.
+fn run(pipeline: &Pipeline, options: &RunOptions, dry_run: bool) -> anyhow::Result<ExitCode> {
+    let engine = Engine::new(pipeline);
+    if dry_run {
+        print_status(
+            pipeline,
+            &engine.status(&options.force, options.force_all)?,
+            "would run",
+        );
+        return Ok(ExitCode::SUCCESS);
+    }
+    let summary = engine.run(options, default_reporter().as_ref())?;
+    let count = |f: fn(&Outcome) -> bool| summary.outcomes.iter().filter(|(_, o)| f(o)).count();
+    let ran = count(|o| matches!(o, Outcome::Ran { .. }));
+    let cached = count(|o| matches!(o, Outcome::Cached));
+    let failed = summary.failed();
+    println!(
+        "{ran} ran, {cached} cached{}; provenance in {}",
+        if failed.is_empty() {
+            String::new()
+        } else {
+            format!(", {} failed or skipped", failed.len())
+        },
+        summary.manifest.display()
+    );
+    for (name, outcome) in &summary.outcomes {
+        if let Outcome::Failed { message } = outcome {
+            eprintln!("error: step `{name}` failed: {message}");
+        }
+    }
+    Ok(if failed.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
 fn print_status(pipeline: &Pipeline, status: &mavpc_engine::Status, stale_word: &str) {
     let fresh = status
         .steps
@@ -303,71 +312,6 @@ fn print_status(pipeline: &Pipeline, status: &mavpc_engine::Status, stale_word: 
 /// The text tree of `mavpc dag`: roots first, consumers indented below their
 /// producers; a step reached again is shown once more with `↑`.
 fn dag_tree(pipeline: &Pipeline, artifacts: bool) -> String {
-    struct Tree<'a> {
-        pipeline: &'a Pipeline,
-        deps: Vec<Vec<usize>>,
-        layout: mavpc_engine::Layout,
-        artifacts: bool,
-        printed: Vec<bool>,
-        out: String,
-    }
-    impl Tree<'_> {
-        fn node(&mut self, i: usize, prefix: &str, branch: &str) {
-            let step = &self.pipeline.steps[i];
-            if self.printed[i] {
-                self.out
-                    .push_str(&format!("{prefix}{branch}{} ↑\n", step.name));
-                return;
-            }
-            self.printed[i] = true;
-            // Input files as written (a glob stays a glob); artifacts are the edges.
-            let files: Vec<&str> = step
-                .inputs
-                .iter()
-                .filter(|b| b.sources.iter().any(|s| matches!(s, Source::File(_))))
-                .flat_map(|b| b.written.iter().map(String::as_str))
-                .collect();
-            let files = if files.is_empty() {
-                String::new()
-            } else {
-                format!(" ← {}", files.join(", "))
-            };
-            self.out.push_str(&format!(
-                "{prefix}{branch}{} [{}]{files}\n",
-                step.name, step.kind
-            ));
-            let child_prefix = match branch {
-                "├── " => format!("{prefix}│   "),
-                "└── " => format!("{prefix}    "),
-                _ => prefix.to_owned(),
-            };
-            if self.artifacts {
-                for o in &step.outputs {
-                    let paths = self.layout.paths(&o.publish, &step.name, &o.name);
-                    self.out.push_str(&format!(
-                        "{child_prefix}  · {} → {}\n",
-                        o.name,
-                        paths.join(", ")
-                    ));
-                }
-            }
-            let children: Vec<usize> = self
-                .pipeline
-                .order
-                .iter()
-                .copied()
-                .filter(|&j| self.deps[j].contains(&i))
-                .collect();
-            for (k, &j) in children.iter().enumerate() {
-                let b = if k + 1 == children.len() {
-                    "└── "
-                } else {
-                    "├── "
-                };
-                self.node(j, &child_prefix, b);
-            }
-        }
-    }
     let mut tree = Tree {
         pipeline,
         deps: pipeline.steps.iter().map(|s| s.upstream()).collect(),
@@ -386,6 +330,83 @@ fn dag_tree(pipeline: &Pipeline, artifacts: bool) -> String {
         tree.node(i, "", "");
     }
     tree.out
+}
+
+/// The text tree being drawn: which steps are printed already, and the text.
+struct Tree<'a> {
+    pipeline: &'a Pipeline,
+    deps: Vec<Vec<usize>>,
+    layout: mavpc_engine::Layout,
+    /// Whether to list each step's artifacts.
+    artifacts: bool,
+    printed: Vec<bool>,
+    out: String,
+}
+
+impl Tree<'_> {
+    /// Step `i` on a line of its own after `prefix` and `branch` (`├── `, `└── `
+    /// or nothing for a root), then its artifacts and the steps consuming them.
+    fn node(&mut self, i: usize, prefix: &str, branch: &str) {
+        let step = &self.pipeline.steps[i];
+        if self.printed[i] {
+            self.out
+                .push_str(&format!("{prefix}{branch}{} ↑\n", step.name));
+            return;
+        }
+        self.printed[i] = true;
+        self.out.push_str(&format!(
+            "{prefix}{branch}{} [{}]{}\n",
+            step.name,
+            step.kind,
+            input_files_note(step)
+        ));
+        let child_prefix = match branch {
+            "├── " => format!("{prefix}│   "),
+            "└── " => format!("{prefix}    "),
+            _ => prefix.to_owned(),
+        };
+        if self.artifacts {
+            for o in &step.outputs {
+                let paths = self.layout.paths(&o.publish, &step.name, &o.name);
+                self.out.push_str(&format!(
+                    "{child_prefix}  · {} → {}\n",
+                    o.name,
+                    paths.join(", ")
+                ));
+            }
+        }
+        let children: Vec<usize> = self
+            .pipeline
+            .order
+            .iter()
+            .copied()
+            .filter(|&j| self.deps[j].contains(&i))
+            .collect();
+        for (k, &j) in children.iter().enumerate() {
+            let b = if k + 1 == children.len() {
+                "└── "
+            } else {
+                "├── "
+            };
+            self.node(j, &child_prefix, b);
+        }
+    }
+}
+
+/// ` ← file, …`: a step's input files as written (a glob stays a glob; artifacts
+/// are the tree's edges), or nothing.
+fn input_files_note(step: &StepInstance) -> String {
+    let files: Vec<&str> = step
+        .inputs
+        .iter()
+        .filter(|b| b.sources.iter().any(|s| matches!(s, Source::File(_))))
+        .flat_map(|b| b.written.iter().map(String::as_str))
+        .collect();
+    if files.is_empty() {
+        String::new()
+    } else {
+        format!(" ← {}", files.join(", "))
+    }
 }
 
 /// Graphviz of `mavpc dag --dot`: steps as boxes, input files as notes,
@@ -428,24 +449,8 @@ fn dag_dot(pipeline: &Pipeline) -> String {
 
 /// `mavpc steps [KIND]`.
 fn describe_steps(registry: &Registry, kind: Option<&str>) -> anyhow::Result<String> {
-    let mut out = String::new();
     let Some(kind) = kind else {
-        out.push_str("Registered step kinds (mavpc steps KIND for details):\n\n");
-        let width = registry
-            .kinds()
-            .iter()
-            .map(|k| k.kind().len())
-            .max()
-            .unwrap_or(0);
-        for k in registry.kinds() {
-            out.push_str(&format!(
-                "  {:<width$}  v{}  {}\n",
-                k.kind(),
-                k.version(),
-                k.summary()
-            ));
-        }
-        return Ok(out);
+        return Ok(list_step_kinds(registry));
     };
     let k = registry.get(kind).ok_or_else(|| {
         let known: Vec<&str> = registry.kinds().iter().map(|k| k.kind()).collect();
@@ -454,12 +459,12 @@ fn describe_steps(registry: &Registry, kind: Option<&str>) -> anyhow::Result<Str
             known.join(", ")
         )
     })?;
-    out.push_str(&format!(
+    let mut out = format!(
         "{} (version {})\n  {}\n\nInputs:\n",
         k.kind(),
         k.version(),
         k.summary()
-    ));
+    );
     for i in k.inputs() {
         let accepts = match i.accepts {
             Accepts::File { extensions } => format!("file ({})", extensions.join(", ")),
@@ -476,8 +481,35 @@ fn describe_steps(registry: &Registry, kind: Option<&str>) -> anyhow::Result<Str
             i.name, "", i.doc
         ));
     }
+    out.push_str(&describe_params(k));
+    out.push_str(&describe_artifacts(k));
+    Ok(out)
+}
+
+/// `mavpc steps`: every registered kind with its version and summary.
+fn list_step_kinds(registry: &Registry) -> String {
+    let mut out = String::from("Registered step kinds (mavpc steps KIND for details):\n\n");
+    let width = registry
+        .kinds()
+        .iter()
+        .map(|k| k.kind().len())
+        .max()
+        .unwrap_or(0);
+    for k in registry.kinds() {
+        out.push_str(&format!(
+            "  {:<width$}  v{}  {}\n",
+            k.kind(),
+            k.version(),
+            k.summary()
+        ));
+    }
+    out
+}
+
+/// The parameters section of `mavpc steps KIND`.
+fn describe_params(k: &dyn StepKind) -> String {
     let params = k.param_docs();
-    out.push_str("\nParameters (all optional; defaults shown):\n");
+    let mut out = String::from("\nParameters (all optional; defaults shown):\n");
     if params.is_empty() {
         out.push_str("  (none)\n");
     }
@@ -492,7 +524,13 @@ fn describe_steps(registry: &Registry, kind: Option<&str>) -> anyhow::Result<Str
             p.name, p.ty, p.default, p.doc
         ));
     }
-    out.push_str("\nArtifacts (with default parameters):\n");
+    out
+}
+
+/// The artifacts section of `mavpc steps KIND`, published under the default
+/// directories.
+fn describe_artifacts(k: &dyn StepKind) -> String {
+    let mut out = String::from("\nArtifacts (with default parameters):\n");
     let layout = mavpc_engine::Layout {
         results: "results".into(),
         figures: "paper_figures".into(),
@@ -507,7 +545,7 @@ fn describe_steps(registry: &Registry, kind: Option<&str>) -> anyhow::Result<Str
         };
         out.push_str(&format!("  {}: {}\n      {published}\n", o.name, o.doc));
     }
-    Ok(out)
+    out
 }
 
 /// `mavpc reconstruct-data`.
