@@ -18,29 +18,8 @@
 //! It uses all three short readings, needs no assumption that the tare at t = 0 held,
 //! and is exact for any linear drift.
 
-use super::static_analysis::{BalanceLoads, StaticRun};
+use super::static_runs::{BalanceLoads, RawBalanceReadings, StaticRun};
 use super::TunnelError;
-use serde::{Deserialize, Serialize};
-
-/// One averaged balance reading and the mid-time of its averaging window (s after tare).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct BalanceReading {
-    pub mid_time_s: f64,
-    pub loads: BalanceLoads,
-}
-
-/// The four readings of one static run (Sec 4.1.2).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct RawBalanceReadings {
-    /// 5-s average just after reaching speed.
-    pub pre: BalanceReading,
-    /// 2-min average.
-    pub main: BalanceReading,
-    /// 5-s average just after the main window.
-    pub post: BalanceReading,
-    /// 5-s average after the turbine is switched off (drift only).
-    pub wind_off: BalanceReading,
-}
 
 /// Drift-corrected 2-min averages of one run (see the module documentation).
 pub fn drift_corrected_loads(raw: &RawBalanceReadings) -> Result<BalanceLoads, TunnelError> {
@@ -82,7 +61,7 @@ pub fn drift_correct_runs(runs: &[StaticRun]) -> Result<Vec<StaticRun>, TunnelEr
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tunnel::LoadChannel;
+    use crate::tunnel::{BalanceReading, LoadChannel};
 
     #[test]
     fn removes_any_linear_drift_exactly() {

@@ -9,9 +9,10 @@ mod drift;
 mod dynamic_analysis;
 mod stability;
 mod static_analysis;
+mod static_runs;
 mod turbulence_curves;
 
-pub use drift::{drift_correct_runs, drift_corrected_loads, BalanceReading, RawBalanceReadings};
+pub use drift::{drift_correct_runs, drift_corrected_loads};
 pub use dynamic_analysis::{
     family_design_points, fit_dynamic_models, AerodynamicCoefficient, DynamicFactor, DynamicFamily,
     DynamicModel, DynamicRun, PointType, TurbulenceGrid,
@@ -21,8 +22,11 @@ pub use stability::{
     SweepProjection, WingGeometry,
 };
 pub use static_analysis::{
-    analyse_static, nrmsd, BalanceLoads, DerivativeSummary, FlightAngle, LoadChannel,
-    StaticAnalysis, StaticConfiguration, StaticDerivative, StaticRun, SubsetLine,
+    analyse_static, nrmsd, DerivativeSummary, StaticAnalysis, StaticDerivative, SubsetLine,
+};
+pub use static_runs::{
+    BalanceLoads, BalanceReading, FlightAngle, LoadChannel, RawBalanceReadings,
+    StaticConfiguration, StaticRun,
 };
 pub use turbulence_curves::{
     turbulence_response_curves, CurveExtremum, SectionConditions, SectionCurve,

@@ -1,7 +1,8 @@
 //! Neutral point and mean-aerodynamic-chord shift of the static tests (Sec 4.1.4,
 //! Eq 4-9…4-14).
 
-use super::static_analysis::{StaticAnalysis, StaticConfiguration, StaticDerivative};
+use super::static_analysis::{StaticAnalysis, StaticDerivative};
+use super::static_runs::StaticConfiguration;
 use super::TunnelError;
 use serde::{Deserialize, Serialize};
 

@@ -2,141 +2,10 @@
 //! deviation of the slopes (Tables 4-6…4-11) and the NRMSD of each subset (Eq 4-1,
 //! Tables 4-1…4-5).
 
-use super::drift::RawBalanceReadings;
+use super::static_runs::{FlightAngle, LoadChannel, StaticConfiguration, StaticRun};
 use super::TunnelError;
 use serde::{Deserialize, Serialize};
 use statrs::statistics::Statistics;
-
-/// The six balance channels of the JR3 force balance (wind axes as in Figures 4-3…4-6).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-pub enum LoadChannel {
-    Drag,
-    Sideforce,
-    Lift,
-    RollMoment,
-    PitchMoment,
-    YawMoment,
-}
-
-impl LoadChannel {
-    /// All channels, in column order.
-    pub const ALL: [LoadChannel; 6] = [
-        LoadChannel::Drag,
-        LoadChannel::Sideforce,
-        LoadChannel::Lift,
-        LoadChannel::RollMoment,
-        LoadChannel::PitchMoment,
-        LoadChannel::YawMoment,
-    ];
-
-    /// Column name in `data/tunnel/static_rmit.csv`.
-    pub fn column(self) -> &'static str {
-        match self {
-            LoadChannel::Drag => "drag_N",
-            LoadChannel::Sideforce => "sideforce_N",
-            LoadChannel::Lift => "lift_N",
-            LoadChannel::RollMoment => "mx_Nm",
-            LoadChannel::PitchMoment => "my_Nm",
-            LoadChannel::YawMoment => "mz_Nm",
-        }
-    }
-}
-
-/// Forces (N) and moments (N·m) of one balance reading. Field names keep the SI unit
-/// symbols of the data-file columns (`drag_N`, `mx_Nm`), hence the lint exception.
-#[allow(non_snake_case)]
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct BalanceLoads {
-    pub drag_N: f64,
-    pub sideforce_N: f64,
-    pub lift_N: f64,
-    pub mx_Nm: f64,
-    pub my_Nm: f64,
-    pub mz_Nm: f64,
-}
-
-impl BalanceLoads {
-    /// Value of one channel.
-    pub fn get(&self, channel: LoadChannel) -> f64 {
-        match channel {
-            LoadChannel::Drag => self.drag_N,
-            LoadChannel::Sideforce => self.sideforce_N,
-            LoadChannel::Lift => self.lift_N,
-            LoadChannel::RollMoment => self.mx_Nm,
-            LoadChannel::PitchMoment => self.my_Nm,
-            LoadChannel::YawMoment => self.mz_Nm,
-        }
-    }
-
-    /// Mutable access to one channel.
-    pub fn get_mut(&mut self, channel: LoadChannel) -> &mut f64 {
-        match channel {
-            LoadChannel::Drag => &mut self.drag_N,
-            LoadChannel::Sideforce => &mut self.sideforce_N,
-            LoadChannel::Lift => &mut self.lift_N,
-            LoadChannel::RollMoment => &mut self.mx_Nm,
-            LoadChannel::PitchMoment => &mut self.my_Nm,
-            LoadChannel::YawMoment => &mut self.mz_Nm,
-        }
-    }
-
-    /// Channel-wise combination f(self, other).
-    pub fn zip_with(&self, other: &BalanceLoads, f: impl Fn(f64, f64) -> f64) -> BalanceLoads {
-        let mut out = BalanceLoads::default();
-        for c in LoadChannel::ALL {
-            *out.get_mut(c) = f(self.get(c), other.get(c));
-        }
-        out
-    }
-}
-
-/// One static run: a drift-corrected 2-minute average at one (Λ, I, α, β).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StaticRun {
-    pub sweep_le_deg: f64,
-    pub turbulence_intensity_pct: f64,
-    pub alpha_deg: f64,
-    pub beta_deg: f64,
-    pub airspeed_m_s: f64,
-    /// Drift-corrected averages (Sec 4.1.2).
-    #[serde(flatten)]
-    pub loads: BalanceLoads,
-    /// The four raw readings of the run, when the file carries them.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub raw: Option<RawBalanceReadings>,
-}
-
-impl StaticRun {
-    /// The configuration (Λ_LE, I) the run belongs to.
-    pub fn configuration(&self) -> StaticConfiguration {
-        StaticConfiguration {
-            sweep_le_deg: self.sweep_le_deg,
-            turbulence_intensity_pct: self.turbulence_intensity_pct,
-        }
-    }
-
-    /// Angle of attack or sideslip, in degrees.
-    pub fn angle_deg(&self, angle: FlightAngle) -> f64 {
-        match angle {
-            FlightAngle::Alpha => self.alpha_deg,
-            FlightAngle::Beta => self.beta_deg,
-        }
-    }
-}
-
-/// A wing/flow configuration of the static tests (one of Figures 4-3…4-6).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct StaticConfiguration {
-    pub sweep_le_deg: f64,
-    pub turbulence_intensity_pct: f64,
-}
-
-/// The two flight angles of the static test matrix.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum FlightAngle {
-    Alpha,
-    Beta,
-}
 
 /// The five static derivatives of Tables 4-6…4-11 (Eq 4-2…4-6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
@@ -415,6 +284,7 @@ fn least_squares_line(x: &[f64], y: &[f64]) -> Result<(f64, f64, Vec<f64>), Tunn
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::tunnel::BalanceLoads;
 
     #[test]
     fn nrmsd_follows_eq_4_1() {
