@@ -277,6 +277,12 @@ fn stream(seed: u64, id: u64) -> ChaCha8Rng {
     rng
 }
 
+/// The first of a family's four ChaCha8 streams: CL, CD and CM noise, then the
+/// run order.
+fn family_stream(family: DynamicFamily) -> u64 {
+    4 * family as u64
+}
+
 /// The runs of one family (48 for the default design), in standard order.
 pub fn generate_dynamic(
     design: &DynamicDesign,
@@ -286,60 +292,15 @@ pub fn generate_dynamic(
 ) -> Result<Vec<DynamicRun>, ReconstructError> {
     let surface = truth.surface(family)?;
     let factors = family.factors();
-    for (factor, coding) in factors.iter().zip(surface.factors()) {
-        let [low, _, high] = design.levels[factor];
-        let (low_coded, high_coded) = (coding.code(low), coding.code(high));
-        if (low_coded + 1.0).abs() > 1e-9 || (high_coded - 1.0).abs() > 1e-9 {
-            return Err(ReconstructError::CodingMismatch {
-                key: factor.key().into(),
-                low_coded,
-                high_coded,
-            });
-        }
-    }
+    check_design_coding(design, &factors, &surface)?;
     let points = design.points();
     let n = points.len();
     let natural = Matrix::from_fn(n, factors.len(), |i, j| {
         design.level(factors[j], points[i].level_index[j])
     });
-    let full_terms = surface.full_quadratic_terms();
-    let full_model = surface.model_matrix(&natural, &full_terms, Units::Coded)?;
-    let family_stream = 4 * family as u64;
-
-    let mut responses = BTreeMap::new();
-    for (c, &coefficient) in AerodynamicCoefficient::ALL.iter().enumerate() {
-        let response = truth.response(family, coefficient)?;
-        let terms = response
-            .coefficients
-            .keys()
-            .map(|k| surface.parse_term(k))
-            .collect::<Result<Vec<_>, _>>()?;
-        let values: Vec<f64> = response.coefficients.values().copied().collect();
-        let x = surface.model_matrix(&natural, &terms, response.units)?;
-        let mean = &x * mavpc_numerics::linsys::Vector::from_vec(values);
-        let mut rng = stream(noise.seed, family_stream + c as u64);
-        let g: Vec<f64> = (0..n).map(|_| StandardNormal.sample(&mut rng)).collect();
-        let sigma = noise.sigma(coefficient);
-        let e: Vec<f64> = match noise.kind {
-            NoiseKind::Independent => g.iter().map(|v| sigma * v).collect(),
-            NoiseKind::OrthogonalToFullModel => {
-                let residual = fit_ols(&full_model, &g)?.residuals;
-                let norm = residual.iter().map(|v| v * v).sum::<f64>().sqrt();
-                let scale = sigma * ((n - full_terms.len()) as f64).sqrt() / norm;
-                residual.iter().map(|v| scale * v).collect()
-            }
-        };
-        responses.insert(
-            coefficient,
-            mean.iter()
-                .zip(&e)
-                .map(|(m, e)| m + e)
-                .collect::<Vec<f64>>(),
-        );
-    }
-
+    let responses = family_responses(truth, family, &surface, &natural, noise)?;
     let mut run_order: Vec<u32> = (1..=n as u32).collect();
-    run_order.shuffle(&mut stream(noise.seed, family_stream + 3));
+    run_order.shuffle(&mut stream(noise.seed, family_stream(family) + 3));
     let dynamic_pressure_pa = 0.5 * design.air_density_kg_m3 * design.airspeed_m_s.powi(2);
     let q_s = dynamic_pressure_pa * design.reference_area_m2;
     let value_of = |factor: DynamicFactor, i: usize| match factors.iter().position(|&f| f == factor)
@@ -389,6 +350,94 @@ pub fn generate_dynamic(
             }
         })
         .collect())
+}
+
+/// CL, CD and CM of `family` at the design points `natural`: the truth plus
+/// noise, each response's noise drawn from its own stream.
+fn family_responses(
+    truth: &DynamicTruth,
+    family: DynamicFamily,
+    surface: &ResponseSurface,
+    natural: &Matrix,
+    noise: &DynamicNoise,
+) -> Result<BTreeMap<AerodynamicCoefficient, Vec<f64>>, ReconstructError> {
+    let full_model =
+        surface.model_matrix(natural, &surface.full_quadratic_terms(), Units::Coded)?;
+    let mut responses = BTreeMap::new();
+    for (c, &coefficient) in AerodynamicCoefficient::ALL.iter().enumerate() {
+        let response = truth.response(family, coefficient)?;
+        let mean = true_response(surface, natural, response)?;
+        let mut rng = stream(noise.seed, family_stream(family) + c as u64);
+        let e = response_noise(&full_model, noise, coefficient, &mut rng)?;
+        responses.insert(
+            coefficient,
+            mean.iter()
+                .zip(&e)
+                .map(|(m, e)| m + e)
+                .collect::<Vec<f64>>(),
+        );
+    }
+    Ok(responses)
+}
+
+/// Every factor's low and high design levels must code to −1 and +1 in the
+/// truth's coding.
+fn check_design_coding(
+    design: &DynamicDesign,
+    factors: &[DynamicFactor],
+    surface: &ResponseSurface,
+) -> Result<(), ReconstructError> {
+    for (factor, coding) in factors.iter().zip(surface.factors()) {
+        let [low, _, high] = design.levels[factor];
+        let (low_coded, high_coded) = (coding.code(low), coding.code(high));
+        if (low_coded + 1.0).abs() > 1e-9 || (high_coded - 1.0).abs() > 1e-9 {
+            return Err(ReconstructError::CodingMismatch {
+                key: factor.key().into(),
+                low_coded,
+                high_coded,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The truth model's response at the design points `natural`.
+fn true_response(
+    surface: &ResponseSurface,
+    natural: &Matrix,
+    response: &ResponseTruth,
+) -> Result<mavpc_numerics::linsys::Vector, ReconstructError> {
+    let terms = response
+        .coefficients
+        .keys()
+        .map(|k| surface.parse_term(k))
+        .collect::<Result<Vec<_>, _>>()?;
+    let values: Vec<f64> = response.coefficients.values().copied().collect();
+    let x = surface.model_matrix(natural, &terms, response.units)?;
+    Ok(&x * mavpc_numerics::linsys::Vector::from_vec(values))
+}
+
+/// The noise e of one response at the rows of `full_model` (the full quadratic
+/// model matrix): σ·g, or g projected orthogonal to the full model and scaled to
+/// ‖e‖ = σ·sqrt(N − terms), for g drawn from `rng`.
+fn response_noise(
+    full_model: &Matrix,
+    noise: &DynamicNoise,
+    coefficient: AerodynamicCoefficient,
+    rng: &mut ChaCha8Rng,
+) -> Result<Vec<f64>, ReconstructError> {
+    let (n, n_terms) = full_model.shape();
+    let g: Vec<f64> = (0..n).map(|_| StandardNormal.sample(rng)).collect();
+    let sigma = noise.sigma(coefficient);
+    Ok(match noise.kind {
+        NoiseKind::Independent => g.iter().map(|v| sigma * v).collect(),
+        NoiseKind::OrthogonalToFullModel => {
+            let residual = fit_ols(full_model, &g)?.residuals;
+            let norm = residual.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let scale = sigma * ((n - n_terms) as f64).sqrt() / norm;
+            residual.iter().map(|v| scale * v).collect()
+        }
+    })
 }
 
 #[cfg(test)]

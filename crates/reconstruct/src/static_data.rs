@@ -145,54 +145,20 @@ impl StaticTargets {
                     turbulence_intensity_pct: summary_table
                         .number(row, CONFIGURATION_COLUMNS[1])?,
                 };
-                let key = [
-                    configuration.sweep_le_deg,
-                    configuration.turbulence_intensity_pct,
-                ];
                 let derivatives = StaticDerivative::ALL
                     .iter()
                     .map(|&derivative| {
-                        let (nrmsd_id, summary_id) = published_tables(derivative);
-                        let summary = doc.entry(summary_id)?;
-                        let i = summary.row_matching(&CONFIGURATION_COLUMNS, &key)?;
-                        let nrmsd_table = doc.entry(nrmsd_id)?;
-                        let j = nrmsd_table.row_matching(&CONFIGURATION_COLUMNS, &key)?;
-                        Ok(DerivativeTargets {
-                            derivative,
-                            mean_slope: summary.number(i, &summary.columns[2])?,
-                            sample_sd_slope: summary.number(i, &summary.columns[3])?,
-                            slopes: (derivative == StaticDerivative::LiftAlpha
-                                && configuration == reference)
-                                .then(|| reference_slopes.clone()),
-                            nrmsd_pct: nrmsd_table.columns[2..]
-                                .iter()
-                                .map(|c| nrmsd_table.number(j, c))
-                                .collect::<Result<_, _>>()?,
-                        })
+                        // Table 4-6 prints the subset slopes of Lα in its configuration.
+                        let slopes = (derivative == StaticDerivative::LiftAlpha
+                            && configuration == reference)
+                            .then(|| reference_slopes.clone());
+                        DerivativeTargets::from_published(doc, derivative, configuration, slopes)
                     })
                     .collect::<Result<Vec<_>, ReconstructError>>()?;
-                let mut axis_limits = Vec::new();
-                for id in CONFIGURATION_FIGURES {
-                    let figure = doc.entry(id)?;
-                    if [
-                        figure.condition(CONFIGURATION_COLUMNS[0])?,
-                        figure.condition(CONFIGURATION_COLUMNS[1])?,
-                    ] == key
-                    {
-                        for channel in LoadChannel::ALL {
-                            let (lower, upper) = figure.panel_range(channel.column(), "z")?;
-                            axis_limits.push(AxisLimits {
-                                channel,
-                                lower,
-                                upper,
-                            });
-                        }
-                    }
-                }
                 Ok(ConfigurationTargets {
                     configuration,
                     derivatives,
-                    axis_limits,
+                    axis_limits: published_axis_limits(doc, configuration)?,
                 })
             })
             .collect::<Result<Vec<_>, ReconstructError>>()?;
@@ -208,6 +174,95 @@ impl StaticTargets {
             configurations,
         })
     }
+}
+
+impl DerivativeTargets {
+    /// The printed mean and sample sd of the slopes (Tables 4-7…4-11) and the
+    /// NRMSD per subset (Tables 4-1…4-5) of `derivative` in `configuration`.
+    fn from_published(
+        doc: &PublishedDocument,
+        derivative: StaticDerivative,
+        configuration: StaticConfiguration,
+        slopes: Option<Vec<f64>>,
+    ) -> Result<Self, ReconstructError> {
+        let key = configuration_key(configuration);
+        let (nrmsd_id, summary_id) = published_tables(derivative);
+        let summary = doc.entry(summary_id)?;
+        let i = summary.row_matching(&CONFIGURATION_COLUMNS, &key)?;
+        let nrmsd_table = doc.entry(nrmsd_id)?;
+        let j = nrmsd_table.row_matching(&CONFIGURATION_COLUMNS, &key)?;
+        Ok(Self {
+            derivative,
+            mean_slope: summary.number(i, &summary.columns[2])?,
+            sample_sd_slope: summary.number(i, &summary.columns[3])?,
+            slopes,
+            nrmsd_pct: nrmsd_table.columns[2..]
+                .iter()
+                .map(|c| nrmsd_table.number(j, c))
+                .collect::<Result<_, _>>()?,
+        })
+    }
+
+    /// One slope per held-angle level: the printed ones, or mean + sd·z for the
+    /// standardized `pattern` z; the NRMSD values must also be one per level.
+    fn subset_slopes(&self, pattern: &[f64], levels: usize) -> Result<Vec<f64>, ReconstructError> {
+        let slopes: Vec<f64> = match &self.slopes {
+            Some(s) => s.clone(),
+            None => pattern
+                .iter()
+                .map(|z| self.mean_slope + self.sample_sd_slope * z)
+                .collect(),
+        };
+        for (what, got) in [
+            ("slopes", slopes.len()),
+            ("NRMSD values", self.nrmsd_pct.len()),
+        ] {
+            if got != levels {
+                return Err(ReconstructError::LengthMismatch {
+                    what: format!("{:?} {what} (one per held-angle level)", self.derivative),
+                    expected: levels,
+                    got,
+                });
+            }
+        }
+        Ok(slopes)
+    }
+}
+
+/// (Λ_LE, I) of a configuration, as the published tables' configuration columns.
+fn configuration_key(configuration: StaticConfiguration) -> [f64; 2] {
+    [
+        configuration.sweep_le_deg,
+        configuration.turbulence_intensity_pct,
+    ]
+}
+
+/// The z-axis limits of every channel in the figure of `configuration`
+/// (Figures 4-3…4-6; none if no figure shows it).
+fn published_axis_limits(
+    doc: &PublishedDocument,
+    configuration: StaticConfiguration,
+) -> Result<Vec<AxisLimits>, ReconstructError> {
+    let key = configuration_key(configuration);
+    let mut axis_limits = Vec::new();
+    for id in CONFIGURATION_FIGURES {
+        let figure = doc.entry(id)?;
+        if [
+            figure.condition(CONFIGURATION_COLUMNS[0])?,
+            figure.condition(CONFIGURATION_COLUMNS[1])?,
+        ] == key
+        {
+            for channel in LoadChannel::ALL {
+                let (lower, upper) = figure.panel_range(channel.column(), "z")?;
+                axis_limits.push(AxisLimits {
+                    channel,
+                    lower,
+                    upper,
+                });
+            }
+        }
+    }
+    Ok(axis_limits)
 }
 
 /// Drag polar used to fill the (unanalysed) drag channel:
@@ -506,7 +561,6 @@ fn generate_configuration(
     options: &StaticGeneratorOptions,
 ) -> Result<Vec<StaticRun>, ReconstructError> {
     let (alpha, beta) = (&targets.alpha_levels_deg, &targets.beta_levels_deg);
-    let index = |a: usize, b: usize| b * alpha.len() + a;
     let mut loads = vec![BalanceLoads::default(); alpha.len() * beta.len()];
     for derivative in StaticDerivative::ALL {
         let target = config
@@ -518,54 +572,8 @@ fn generate_configuration(
                 sweep_le_deg: config.configuration.sweep_le_deg,
                 turbulence_intensity_pct: config.configuration.turbulence_intensity_pct,
             })?;
-        let (x, held, pattern) = match derivative.with_respect_to() {
-            FlightAngle::Alpha => (alpha, beta, &targets.alpha_slope_pattern),
-            FlightAngle::Beta => (beta, alpha, &targets.beta_slope_pattern),
-        };
-        let slopes: Vec<f64> = match &target.slopes {
-            Some(s) => s.clone(),
-            None => pattern
-                .iter()
-                .map(|z| target.mean_slope + target.sample_sd_slope * z)
-                .collect(),
-        };
-        for (what, got) in [
-            ("slopes", slopes.len()),
-            ("NRMSD values", target.nrmsd_pct.len()),
-        ] {
-            if got != held.len() {
-                return Err(ReconstructError::LengthMismatch {
-                    what: format!("{derivative:?} {what} (one per held-angle level)"),
-                    expected: held.len(),
-                    got,
-                });
-            }
-        }
+        write_subset_lines(&mut loads, targets, target, shapes, options)?;
         let channel = derivative.channel();
-        for (i, &held_angle_deg) in held.iter().enumerate() {
-            let s = slopes[i];
-            let intercept = if derivative == StaticDerivative::LiftAlpha {
-                -options.zero_lift_alpha_deg * s
-            } else {
-                0.0
-            };
-            let base: Vec<f64> = x.iter().map(|v| intercept + s * v).collect();
-            let u = shapes.residual(derivative, i);
-            let k = residual_scale(
-                &base,
-                u,
-                target.nrmsd_pct[i] / 100.0,
-                derivative,
-                held_angle_deg,
-            )?;
-            for (j, (b, v)) in base.iter().zip(u).enumerate() {
-                let cell = match derivative.with_respect_to() {
-                    FlightAngle::Alpha => index(j, i),
-                    FlightAngle::Beta => index(i, j),
-                };
-                *loads[cell].get_mut(channel) = b + k * v;
-            }
-        }
         if let Some(limits) = config.axis_limits.iter().find(|l| l.channel == channel) {
             let mut values: Vec<f64> = loads.iter().map(|l| l.get(channel)).collect();
             shift_into_axis(&mut values, limits, options.axis_margin_fraction)?;
@@ -579,7 +587,7 @@ fn generate_configuration(
     let runs = (0..beta.len())
         .flat_map(|b| (0..alpha.len()).map(move |a| (a, b)))
         .map(|(a, b)| {
-            let loads = loads[index(a, b)];
+            let loads = loads[cell_index(alpha.len(), a, b)];
             StaticRun {
                 sweep_le_deg: config.configuration.sweep_le_deg,
                 turbulence_intensity_pct: config.configuration.turbulence_intensity_pct,
@@ -592,6 +600,57 @@ fn generate_configuration(
         })
         .collect();
     Ok(runs)
+}
+
+/// The channel of `target`'s derivative in `loads` (cells β-major, α fastest):
+/// per held-angle level, the line with the target slope plus its residual
+/// shape scaled to the target NRMSD.
+fn write_subset_lines(
+    loads: &mut [BalanceLoads],
+    targets: &StaticTargets,
+    target: &DerivativeTargets,
+    shapes: &ResidualShapes,
+    options: &StaticGeneratorOptions,
+) -> Result<(), ReconstructError> {
+    let derivative = target.derivative;
+    let (alpha, beta) = (&targets.alpha_levels_deg, &targets.beta_levels_deg);
+    let (x, held, pattern) = match derivative.with_respect_to() {
+        FlightAngle::Alpha => (alpha, beta, &targets.alpha_slope_pattern),
+        FlightAngle::Beta => (beta, alpha, &targets.beta_slope_pattern),
+    };
+    let slopes = target.subset_slopes(pattern, held.len())?;
+    let channel = derivative.channel();
+    for (i, &held_angle_deg) in held.iter().enumerate() {
+        let s = slopes[i];
+        let intercept = if derivative == StaticDerivative::LiftAlpha {
+            -options.zero_lift_alpha_deg * s
+        } else {
+            0.0
+        };
+        let base: Vec<f64> = x.iter().map(|v| intercept + s * v).collect();
+        let u = shapes.residual(derivative, i);
+        let k = residual_scale(
+            &base,
+            u,
+            target.nrmsd_pct[i] / 100.0,
+            derivative,
+            held_angle_deg,
+        )?;
+        for (j, (b, v)) in base.iter().zip(u).enumerate() {
+            let cell = match derivative.with_respect_to() {
+                FlightAngle::Alpha => cell_index(alpha.len(), j, i),
+                FlightAngle::Beta => cell_index(alpha.len(), i, j),
+            };
+            *loads[cell].get_mut(channel) = b + k * v;
+        }
+    }
+    Ok(())
+}
+
+/// The cell of α level `a` and β level `b` in a configuration's loads (β-major,
+/// α fastest: the run order of the file).
+fn cell_index(alpha_count: usize, a: usize, b: usize) -> usize {
+    b * alpha_count + a
 }
 
 fn fill_drag(
