@@ -1,7 +1,7 @@
 //! CSV text of the reconstructed data sets, with a header block labelling them as
 //! reconstructed. Writing the files is the caller's business.
 
-use mavpc_aero::tunnel::{DynamicRun, LoadChannel, RawBalanceReadings, StaticRun};
+use mavpc_aero::tunnel::{columns, DynamicRun, LoadChannel, RawBalanceReadings, StaticRun};
 
 /// Significant digits of every number written (enough for the analyses to return the
 /// generating statistics far inside their printed rounding intervals).
@@ -68,8 +68,6 @@ fn number(value: f64) -> String {
     format_significant(value, CSV_SIGNIFICANT_DIGITS)
 }
 
-const RAW_READINGS: [&str; 4] = ["pre", "main", "post", "wind_off"];
-
 fn raw_cells(raw: &RawBalanceReadings) -> Vec<String> {
     [raw.pre, raw.main, raw.post, raw.wind_off]
         .iter()
@@ -80,32 +78,25 @@ fn raw_cells(raw: &RawBalanceReadings) -> Vec<String> {
         .collect()
 }
 
-/// `data/tunnel/static_rmit.csv`: one row per run; if any run carries raw readings, 28
-/// more columns `<reading>_mid_time_s`, `<reading>_<channel>` for reading in pre, main,
-/// post, wind_off (empty where a run has none).
+/// `data/tunnel/static_rmit.csv`: one row per run; if any run carries raw readings, the
+/// raw-reading columns (empty where a run has none). Columns as [`columns`] declares.
 pub fn static_runs_to_csv_string(runs: &[StaticRun], provenance: &CsvProvenance) -> String {
-    let mut header: Vec<String> = [
-        "sweep_le_deg",
-        "turbulence_intensity_pct",
-        "alpha_deg",
-        "beta_deg",
-        "airspeed_m_s",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .chain(LoadChannel::ALL.iter().map(|c| c.column().to_owned()))
-    .collect();
     let with_raw = runs.iter().any(|r| r.raw.is_some());
-    if with_raw {
-        for reading in RAW_READINGS {
-            header.push(format!("{reading}_mid_time_s"));
-            header.extend(
-                LoadChannel::ALL
-                    .iter()
-                    .map(|c| format!("{reading}_{}", c.column())),
-            );
-        }
-    }
+    let raw_header: Vec<String> = if with_raw {
+        columns::RAW_READINGS
+            .iter()
+            .flat_map(|reading| columns::raw_reading_columns(reading))
+            .map(|(name, _)| name)
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let header: Vec<String> = columns::STATIC_CONDITIONS
+        .iter()
+        .chain(&columns::STATIC_LOADS)
+        .map(|c| c.name.to_owned())
+        .chain(raw_header.iter().cloned())
+        .collect();
     let rows: Vec<Vec<String>> = runs
         .iter()
         .map(|r| {
@@ -123,10 +114,7 @@ pub fn static_runs_to_csv_string(runs: &[StaticRun], provenance: &CsvProvenance)
             if with_raw {
                 match &r.raw {
                     Some(raw) => row.extend(raw_cells(raw)),
-                    None => row.extend(std::iter::repeat_n(
-                        String::new(),
-                        4 * (1 + LoadChannel::ALL.len()),
-                    )),
+                    None => row.extend(std::iter::repeat_n(String::new(), raw_header.len())),
                 }
             }
             row
@@ -135,33 +123,10 @@ pub fn static_runs_to_csv_string(runs: &[StaticRun], provenance: &CsvProvenance)
     write_csv(provenance, &header, &rows)
 }
 
-/// `data/tunnel/dynamic_reef_{sweep,dihedral}.csv`, columns as in the data schema.
+/// `data/tunnel/dynamic_reef_{sweep,dihedral}.csv`, columns as [`columns::DYNAMIC`]
+/// declares them.
 pub fn dynamic_runs_to_csv_string(runs: &[DynamicRun], provenance: &CsvProvenance) -> String {
-    let header: Vec<String> = [
-        "run_id",
-        "family",
-        "std_order",
-        "run_order",
-        "point_type",
-        "grid",
-        "turbulence_intensity_pct",
-        "sweep_le_deg",
-        "dihedral_deg",
-        "alpha_deg",
-        "alpha_dot_deg_s",
-        "theta_dot_deg_s",
-        "airspeed_m_s",
-        "dynamic_pressure_Pa",
-        "CL",
-        "CD",
-        "CM",
-        "lift_N",
-        "drag_N",
-        "pitch_moment_Nm",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
+    let header: Vec<String> = columns::DYNAMIC.iter().map(|c| c.name.to_owned()).collect();
     let rows: Vec<Vec<String>> = runs
         .iter()
         .map(|r| {

@@ -308,11 +308,6 @@ pub fn generate_dynamic(
         Some(j) => natural[(i, j)],
         None => design.levels[&factor][0],
     };
-    let grids = [
-        TurbulenceGrid::None,
-        TurbulenceGrid::Grid1,
-        TurbulenceGrid::Grid2,
-    ];
     let i_column = factors
         .iter()
         .position(|&f| f == DynamicFactor::TurbulenceIntensity)
@@ -332,7 +327,7 @@ pub fn generate_dynamic(
                 std_order: p.std_order,
                 run_order: run_order[i],
                 point_type: p.point_type,
-                grid: grids[(p.level_index[i_column] + 1) as usize],
+                grid: TurbulenceGrid::ALL[(p.level_index[i_column] + 1) as usize],
                 turbulence_intensity_pct: value_of(DynamicFactor::TurbulenceIntensity, i),
                 sweep_le_deg: value_of(DynamicFactor::SweepLe, i),
                 dihedral_deg: value_of(DynamicFactor::Dihedral, i),

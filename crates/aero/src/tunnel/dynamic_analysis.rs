@@ -1,7 +1,7 @@
 //! Dynamic (REEF) tests, Sec 4.2: quadratic response-surface models of CL, CD and CM
 //! over (α, Λ_LE or Γ, α̇, θ̇, I), selected by backward elimination (Tables 4-13…4-16).
 
-use super::TunnelError;
+use super::{columns, TunnelError};
 use mavpc_numerics::linsys::Matrix;
 use mavpc_numerics::regression::{
     fit_response_surface, EliminationOptions, Factor, ResponseSurface, ResponseSurfaceFit,
@@ -87,12 +87,12 @@ impl DynamicFactor {
     /// Column name in `data/tunnel/dynamic_reef_*.csv` (I in percent, θ̇ signed).
     pub fn column(self) -> &'static str {
         match self {
-            DynamicFactor::AngleOfAttack => "alpha_deg",
-            DynamicFactor::SweepLe => "sweep_le_deg",
-            DynamicFactor::Dihedral => "dihedral_deg",
-            DynamicFactor::AlphaDot => "alpha_dot_deg_s",
-            DynamicFactor::ThetaDot => "theta_dot_deg_s",
-            DynamicFactor::TurbulenceIntensity => "turbulence_intensity_pct",
+            DynamicFactor::AngleOfAttack => columns::ALPHA.name,
+            DynamicFactor::SweepLe => columns::SWEEP_LE.name,
+            DynamicFactor::Dihedral => columns::DIHEDRAL.name,
+            DynamicFactor::AlphaDot => columns::ALPHA_DOT.name,
+            DynamicFactor::ThetaDot => columns::THETA_DOT.name,
+            DynamicFactor::TurbulenceIntensity => columns::TURBULENCE_INTENSITY.name,
         }
     }
 }
@@ -107,6 +107,9 @@ pub enum PointType {
 }
 
 impl PointType {
+    /// Every kind, in design order.
+    pub const ALL: [PointType; 3] = [PointType::Factorial, PointType::Axial, PointType::Center];
+
     /// Value of the `point_type` column.
     pub fn name(self) -> &'static str {
         match self {
@@ -127,6 +130,13 @@ pub enum TurbulenceGrid {
 }
 
 impl TurbulenceGrid {
+    /// Every grid, in order of increasing intensity (Table 4-12).
+    pub const ALL: [TurbulenceGrid; 3] = [
+        TurbulenceGrid::None,
+        TurbulenceGrid::Grid1,
+        TurbulenceGrid::Grid2,
+    ];
+
     /// Value of the `grid` column.
     pub fn name(self) -> &'static str {
         match self {

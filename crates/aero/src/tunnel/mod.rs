@@ -5,6 +5,7 @@
 //!
 //! Plain data types and functions; reading and writing files is done elsewhere.
 
+pub mod columns;
 mod drift;
 mod dynamic_analysis;
 mod stability;

@@ -2,6 +2,7 @@
 //! channels, one reading of all six, the raw readings of a run and the run itself
 //! at its configuration and flight angles.
 
+use super::columns;
 use serde::{Deserialize, Serialize};
 
 /// The six balance channels of the JR3 force balance (wind axes as in Figures 4-3…4-6).
@@ -26,16 +27,10 @@ impl LoadChannel {
         LoadChannel::YawMoment,
     ];
 
-    /// Column name in `data/tunnel/static_rmit.csv`.
+    /// Column name in `data/tunnel/static_rmit.csv` ([`columns::STATIC_LOADS`], in
+    /// the order of [`LoadChannel::ALL`], which is the declaration order).
     pub fn column(self) -> &'static str {
-        match self {
-            LoadChannel::Drag => "drag_N",
-            LoadChannel::Sideforce => "sideforce_N",
-            LoadChannel::Lift => "lift_N",
-            LoadChannel::RollMoment => "mx_Nm",
-            LoadChannel::PitchMoment => "my_Nm",
-            LoadChannel::YawMoment => "mz_Nm",
-        }
+        columns::STATIC_LOADS[self as usize].name
     }
 }
 
@@ -155,3 +150,21 @@ pub enum FlightAngle {
     Beta,
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn load_columns_follow_the_channel_order() {
+        let names: Vec<&str> = LoadChannel::ALL.iter().map(|c| c.column()).collect();
+        assert_eq!(
+            names,
+            ["drag_N", "sideforce_N", "lift_N", "mx_Nm", "my_Nm", "mz_Nm"]
+        );
+        // The field names of a reading are the column names.
+        let loads = serde_json::to_value(BalanceLoads::default()).unwrap();
+        for name in names {
+            assert!(loads.get(name).is_some(), "{name}");
+        }
+    }
+}

@@ -4,6 +4,7 @@
 //! (also documented in `data/README.md`); `mavpc reconstruct-data` writes
 //! files that do.
 
+use mavpc_aero::tunnel::columns::{self, Column, ColumnKind};
 use mavpc_aero::tunnel::{
     BalanceLoads, BalanceReading, DynamicFamily, DynamicRun, LoadChannel, PointType,
     RawBalanceReadings, StaticRun, TurbulenceGrid,
@@ -42,65 +43,44 @@ fn with_levels(spec: ColumnSpec, levels: &[f64]) -> ColumnSpec {
     }
 }
 
-const READINGS: [&str; 4] = ["pre", "main", "post", "wind_off"];
+/// The ingestion spec of a declared column, under `name`.
+fn spec_named(name: impl Into<String>, column: &Column) -> ColumnSpec {
+    match column.kind {
+        ColumnKind::Number => ColumnSpec::number(name, column.unit, column.meaning),
+        ColumnKind::Text => ColumnSpec::text(name, column.meaning),
+    }
+}
+
+/// The ingestion spec of a declared column.
+fn spec(column: &Column) -> ColumnSpec {
+    spec_named(column.name, column)
+}
 
 /// Schema of `data/tunnel/static_rmit.csv`; `with_raw` adds the raw balance
 /// readings (pre, main, post, wind-off) used for drift correction.
 pub fn static_schema(levels: &StaticLevels, with_raw: bool) -> CsvSchema {
-    let mut columns = vec![
+    let mut specs = vec![
+        with_levels(spec(&columns::SWEEP_LE), &levels.sweep_le_deg),
         with_levels(
-            ColumnSpec::number("sweep_le_deg", "deg", "leading-edge sweep Λ"),
-            &levels.sweep_le_deg,
-        ),
-        with_levels(
-            ColumnSpec::number("turbulence_intensity_pct", "%", "turbulence intensity I"),
+            spec(&columns::TURBULENCE_INTENSITY),
             &levels.turbulence_intensity_pct,
         ),
-        with_levels(
-            ColumnSpec::number("alpha_deg", "deg", "angle of attack α"),
-            &levels.alpha_deg,
-        ),
-        with_levels(
-            ColumnSpec::number("beta_deg", "deg", "sideslip β (negative as tested)"),
-            &levels.beta_deg,
-        ),
-        ColumnSpec::number("airspeed_m_s", "m/s", "tunnel speed"),
-        ColumnSpec::number("drag_N", "N", "drag (drift-corrected 2-min average)"),
-        ColumnSpec::number("sideforce_N", "N", "side force"),
-        ColumnSpec::number("lift_N", "N", "lift"),
-        ColumnSpec::number("mx_Nm", "N·m", "rolling moment"),
-        ColumnSpec::number("my_Nm", "N·m", "pitching moment"),
-        ColumnSpec::number("mz_Nm", "N·m", "yawing moment"),
+        with_levels(spec(&columns::ALPHA), &levels.alpha_deg),
+        with_levels(spec(&columns::BETA), &levels.beta_deg),
+        spec(&columns::AIRSPEED),
     ];
+    specs.extend(columns::STATIC_LOADS.iter().map(spec));
     if with_raw {
-        for reading in READINGS {
-            columns.push(ColumnSpec::number(
-                format!("{reading}_mid_time_s"),
-                "s",
-                "mid-time of the raw reading",
-            ));
-            for channel in LoadChannel::ALL {
-                columns.push(ColumnSpec::number(
-                    format!("{reading}_{}", channel.column()),
-                    if channel.column().ends_with("_N") {
-                        "N"
-                    } else {
-                        "N·m"
-                    },
-                    "raw balance reading",
-                ));
+        for reading in columns::RAW_READINGS {
+            for (name, column) in columns::raw_reading_columns(reading) {
+                specs.push(spec_named(name, &column));
             }
         }
     }
     CsvSchema {
         description: "static RMIT tunnel data (Sec 4.1)",
-        columns,
-        key: vec![
-            "sweep_le_deg",
-            "turbulence_intensity_pct",
-            "alpha_deg",
-            "beta_deg",
-        ],
+        columns: specs,
+        key: columns::STATIC_KEY.to_vec(),
     }
 }
 
@@ -109,32 +89,41 @@ pub fn read_static(
     file: &InputFile,
     levels: &StaticLevels,
 ) -> anyhow::Result<(Vec<StaticRun>, bool)> {
+    let raw_names: Vec<Vec<String>> = columns::RAW_READINGS
+        .iter()
+        .map(|reading| {
+            columns::raw_reading_columns(reading)
+                .into_iter()
+                .map(|(name, _)| name)
+                .collect()
+        })
+        .collect();
     let with_raw = mavpc_ingest::header_columns(&file.bytes)
         .iter()
-        .any(|c| c == "pre_mid_time_s");
+        .any(|c| *c == raw_names[0][0]);
     let df = mavpc_ingest::read_csv(&file.path, &file.bytes, &static_schema(levels, with_raw))?;
     let col = |name: &str| mavpc_ingest::numbers(&df, name);
-    let loads_of = |prefix: &str| -> Vec<BalanceLoads> {
-        let c: Vec<Vec<f64>> = LoadChannel::ALL
-            .iter()
-            .map(|ch| col(&format!("{prefix}{}", ch.column())))
-            .collect();
+    // The loads of every row from the six load columns `names` (channel order).
+    let loads_of = |names: &[&str]| -> Vec<BalanceLoads> {
+        let c: Vec<Vec<f64>> = names.iter().map(|name| col(name)).collect();
         (0..df.height())
-            .map(|i| BalanceLoads {
-                drag_N: c[0][i],
-                sideforce_N: c[1][i],
-                lift_N: c[2][i],
-                mx_Nm: c[3][i],
-                my_Nm: c[4][i],
-                mz_Nm: c[5][i],
+            .map(|i| {
+                let mut loads = BalanceLoads::default();
+                for (k, &channel) in LoadChannel::ALL.iter().enumerate() {
+                    *loads.get_mut(channel) = c[k][i];
+                }
+                loads
             })
             .collect()
     };
-    let loads = loads_of("");
+    let loads = loads_of(&columns::STATIC_LOADS.map(|c| c.name));
     let raw: Vec<Option<RawBalanceReadings>> = if with_raw {
-        let readings: Vec<(Vec<f64>, Vec<BalanceLoads>)> = READINGS
+        let readings: Vec<(Vec<f64>, Vec<BalanceLoads>)> = raw_names
             .iter()
-            .map(|r| (col(&format!("{r}_mid_time_s")), loads_of(&format!("{r}_"))))
+            .map(|names| {
+                let loads: Vec<&str> = names[1..].iter().map(String::as_str).collect();
+                (col(&names[0]), loads_of(&loads))
+            })
             .collect();
         let reading = |k: usize, i: usize| BalanceReading {
             mid_time_s: readings[k].0[i],
@@ -153,13 +142,7 @@ pub fn read_static(
     } else {
         vec![None; df.height()]
     };
-    let (sweep, intensity, alpha, beta, speed) = (
-        col("sweep_le_deg"),
-        col("turbulence_intensity_pct"),
-        col("alpha_deg"),
-        col("beta_deg"),
-        col("airspeed_m_s"),
-    );
+    let [sweep, intensity, alpha, beta, speed] = columns::STATIC_CONDITIONS.map(|c| col(c.name));
     let runs: Vec<StaticRun> = (0..df.height())
         .map(|i| StaticRun {
             sweep_le_deg: sweep[i],
@@ -180,106 +163,92 @@ pub fn read_static(
     Ok((runs, with_raw))
 }
 
+/// The ingestion spec of a dynamic column: the label columns allow the names
+/// of their kind only.
+fn dynamic_spec(column: &Column) -> ColumnSpec {
+    let labels: Vec<&'static str> = if *column == columns::FAMILY {
+        DynamicFamily::ALL.map(DynamicFamily::name).to_vec()
+    } else if *column == columns::POINT_TYPE {
+        PointType::ALL.map(PointType::name).to_vec()
+    } else if *column == columns::GRID {
+        TurbulenceGrid::ALL.map(TurbulenceGrid::name).to_vec()
+    } else {
+        return spec(column);
+    };
+    spec(column).text_levels(&labels)
+}
+
 /// Schema of `data/tunnel/dynamic_reef_{sweep,dihedral}.csv` (Sec 4.2).
 pub fn dynamic_schema() -> CsvSchema {
     CsvSchema {
         description: "dynamic REEF tunnel data (Sec 4.2)",
-        columns: vec![
-            ColumnSpec::text("run_id", "run identifier"),
-            ColumnSpec::text("family", "model family").text_levels(&["sweep", "dihedral"]),
-            ColumnSpec::number("std_order", "1", "standard order of the design point"),
-            ColumnSpec::number("run_order", "1", "randomized run order"),
-            ColumnSpec::text("point_type", "design point").text_levels(&[
-                "factorial",
-                "axial",
-                "center",
-            ]),
-            ColumnSpec::text("grid", "turbulence grid").text_levels(&["none", "grid1", "grid2"]),
-            ColumnSpec::number("turbulence_intensity_pct", "%", "turbulence intensity I"),
-            ColumnSpec::number("sweep_le_deg", "deg", "leading-edge sweep Λ"),
-            ColumnSpec::number("dihedral_deg", "deg", "dihedral Γ"),
-            ColumnSpec::number("alpha_deg", "deg", "angle of attack α"),
-            ColumnSpec::number("alpha_dot_deg_s", "deg/s", "pitch-plunge rate α̇"),
-            ColumnSpec::number("theta_dot_deg_s", "deg/s", "pitch rate θ̇ (signed)"),
-            ColumnSpec::number("airspeed_m_s", "m/s", "tunnel speed"),
-            ColumnSpec::number("dynamic_pressure_Pa", "Pa", "dynamic pressure"),
-            ColumnSpec::number("CL", "1", "lift coefficient"),
-            ColumnSpec::number("CD", "1", "drag coefficient"),
-            ColumnSpec::number("CM", "1", "pitching-moment coefficient"),
-            ColumnSpec::number("lift_N", "N", "lift"),
-            ColumnSpec::number("drag_N", "N", "drag"),
-            ColumnSpec::number("pitch_moment_Nm", "N·m", "pitching moment"),
-        ],
-        key: vec!["run_id"],
+        columns: columns::DYNAMIC.iter().map(dynamic_spec).collect(),
+        key: vec![columns::RUN_ID.name],
     }
+}
+
+/// The one of `all` whose `name` is `label` (a cell validated against those names).
+fn labelled<T: Copy>(all: &[T], name: fn(T) -> &'static str, label: &str) -> T {
+    *all.iter()
+        .find(|&&v| name(v) == label)
+        .expect("the cell was validated against these names")
 }
 
 /// The dynamic runs of a file.
 pub fn read_dynamic(file: &InputFile) -> anyhow::Result<Vec<DynamicRun>> {
     let df = mavpc_ingest::read_csv(&file.path, &file.bytes, &dynamic_schema())?;
-    let num = |name: &str| mavpc_ingest::numbers(&df, name);
-    let text = |name: &str| mavpc_ingest::texts(&df, name);
-    let (run_id, family, point, grid) = (
-        text("run_id"),
-        text("family"),
-        text("point_type"),
-        text("grid"),
-    );
-    let columns: Vec<Vec<f64>> = [
-        "std_order",
-        "run_order",
-        "turbulence_intensity_pct",
-        "sweep_le_deg",
-        "dihedral_deg",
-        "alpha_deg",
-        "alpha_dot_deg_s",
-        "theta_dot_deg_s",
-        "airspeed_m_s",
-        "dynamic_pressure_Pa",
-        "CL",
-        "CD",
-        "CM",
-        "lift_N",
-        "drag_N",
-        "pitch_moment_Nm",
+    let num = |c: &Column| mavpc_ingest::numbers(&df, c.name);
+    let text = |c: &Column| mavpc_ingest::texts(&df, c.name);
+    let [run_id, family, point, grid] = [
+        columns::RUN_ID,
+        columns::FAMILY,
+        columns::POINT_TYPE,
+        columns::GRID,
     ]
-    .iter()
-    .map(|c| num(c))
-    .collect();
+    .map(|c| text(&c));
+    let [std_order, run_order] = [columns::STD_ORDER, columns::RUN_ORDER].map(|c| num(&c));
+    let [intensity, sweep, dihedral, alpha, alpha_dot, theta_dot, airspeed, pressure] = [
+        columns::TURBULENCE_INTENSITY,
+        columns::SWEEP_LE,
+        columns::DIHEDRAL,
+        columns::ALPHA,
+        columns::ALPHA_DOT,
+        columns::THETA_DOT,
+        columns::AIRSPEED,
+        columns::DYNAMIC_PRESSURE,
+    ]
+    .map(|c| num(&c));
+    let [cl, cd, cm, lift, drag, pitch_moment] = [
+        columns::CL,
+        columns::CD,
+        columns::CM,
+        columns::LIFT,
+        columns::DRAG,
+        columns::PITCH_MOMENT,
+    ]
+    .map(|c| num(&c));
     Ok((0..df.height())
         .map(|i| DynamicRun {
             run_id: run_id[i].clone(),
-            family: if family[i] == "sweep" {
-                DynamicFamily::Sweep
-            } else {
-                DynamicFamily::Dihedral
-            },
-            std_order: columns[0][i] as u32,
-            run_order: columns[1][i] as u32,
-            point_type: match point[i].as_str() {
-                "factorial" => PointType::Factorial,
-                "axial" => PointType::Axial,
-                _ => PointType::Center,
-            },
-            grid: match grid[i].as_str() {
-                "none" => TurbulenceGrid::None,
-                "grid1" => TurbulenceGrid::Grid1,
-                _ => TurbulenceGrid::Grid2,
-            },
-            turbulence_intensity_pct: columns[2][i],
-            sweep_le_deg: columns[3][i],
-            dihedral_deg: columns[4][i],
-            alpha_deg: columns[5][i],
-            alpha_dot_deg_s: columns[6][i],
-            theta_dot_deg_s: columns[7][i],
-            airspeed_m_s: columns[8][i],
-            dynamic_pressure_Pa: columns[9][i],
-            CL: columns[10][i],
-            CD: columns[11][i],
-            CM: columns[12][i],
-            lift_N: columns[13][i],
-            drag_N: columns[14][i],
-            pitch_moment_Nm: columns[15][i],
+            family: labelled(&DynamicFamily::ALL, DynamicFamily::name, &family[i]),
+            std_order: std_order[i] as u32,
+            run_order: run_order[i] as u32,
+            point_type: labelled(&PointType::ALL, PointType::name, &point[i]),
+            grid: labelled(&TurbulenceGrid::ALL, TurbulenceGrid::name, &grid[i]),
+            turbulence_intensity_pct: intensity[i],
+            sweep_le_deg: sweep[i],
+            dihedral_deg: dihedral[i],
+            alpha_deg: alpha[i],
+            alpha_dot_deg_s: alpha_dot[i],
+            theta_dot_deg_s: theta_dot[i],
+            airspeed_m_s: airspeed[i],
+            dynamic_pressure_Pa: pressure[i],
+            CL: cl[i],
+            CD: cd[i],
+            CM: cm[i],
+            lift_N: lift[i],
+            drag_N: drag[i],
+            pitch_moment_Nm: pitch_moment[i],
         })
         .collect())
 }
