@@ -282,14 +282,7 @@ impl Pipeline {
 
     /// The publication directories relative to the root.
     pub fn layout(&self) -> Layout {
-        let rel = |p: &Path| {
-            p.strip_prefix(&self.root)
-                .unwrap_or(p)
-                .to_string_lossy()
-                .replace('\\', "/")
-                .trim_start_matches("./")
-                .to_owned()
-        };
+        let rel = |p: &Path| normalize(&p.strip_prefix(&self.root).unwrap_or(p).to_string_lossy());
         Layout {
             results: rel(&self.results_dir),
             figures: rel(&self.figures_dir),
@@ -624,6 +617,7 @@ fn expand_files(written: &str, root: &Path) -> Result<Vec<String>, (ConfigErrorK
     Ok(files)
 }
 
+/// A project-relative path with `/` separators and no leading `./`.
 fn normalize(p: &str) -> String {
     p.replace('\\', "/").trim_start_matches("./").to_owned()
 }

@@ -372,14 +372,7 @@ impl<'p> Engine<'p> {
         if !pending.is_empty() {
             return Err(pending);
         }
-        Ok(KeyMaterial {
-            engine: ENGINE_KEY_VERSION,
-            step: step.name.clone(),
-            kind: step.kind.to_owned(),
-            version: step.version,
-            params: step.params.clone(),
-            inputs,
-        })
+        Ok(key_material(step, inputs))
     }
 
     /// Why a step whose upstream is not fresh would run: its own changes
@@ -400,14 +393,7 @@ impl<'p> Engine<'p> {
             reasons.insert(0, "never run".into());
             return reasons;
         };
-        let partial = KeyMaterial {
-            engine: ENGINE_KEY_VERSION,
-            step: step.name.clone(),
-            kind: step.kind.to_owned(),
-            version: step.version,
-            params: step.params.clone(),
-            inputs: last.inputs.clone(),
-        };
+        let partial = key_material(step, last.inputs.clone());
         let mut own = diff_material(&partial, &last);
         for binding in &step.inputs {
             for source in &binding.sources {
@@ -457,8 +443,7 @@ impl<'p> Engine<'p> {
                 produced, declared
             ));
         }
-        let io =
-            |e: std::io::Error| format!("cannot write to the cache {}: {e}", cache.dir().display());
+        let io = |e| cache_write_error(cache, e);
         let record = StepRecord {
             key: material.key(),
             material,
@@ -486,8 +471,7 @@ impl<'p> Engine<'p> {
         outputs: &Outputs,
         cache: &Cache,
     ) -> Result<BTreeMap<String, ArtifactRecord>, String> {
-        let io =
-            |e: std::io::Error| format!("cannot write to the cache {}: {e}", cache.dir().display());
+        let io = |e| cache_write_error(cache, e);
         let mut artifacts = BTreeMap::new();
         for spec in &step.outputs {
             let artifact = &outputs.items[&spec.name];
@@ -678,6 +662,23 @@ impl<'s> Schedule<'s> {
             }
         }
     }
+}
+
+/// The key material of `step` as configured, with `inputs` as its input hashes.
+fn key_material(step: &StepInstance, inputs: BTreeMap<String, Vec<InputHash>>) -> KeyMaterial {
+    KeyMaterial {
+        engine: ENGINE_KEY_VERSION,
+        step: step.name.clone(),
+        kind: step.kind.to_owned(),
+        version: step.version,
+        params: step.params.clone(),
+        inputs,
+    }
+}
+
+/// A failed write to the cache, as a step error.
+fn cache_write_error(cache: &Cache, e: std::io::Error) -> String {
+    format!("cannot write to the cache {}: {e}", cache.dir().display())
 }
 
 /// The step's computation, with a panic turned into an error naming it a bug.

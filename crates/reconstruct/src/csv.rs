@@ -8,7 +8,9 @@ use mavpc_aero::tunnel::{columns, DynamicRun, LoadChannel, RawBalanceReadings, S
 pub const CSV_SIGNIFICANT_DIGITS: usize = 10;
 
 /// Shortest decimal text of `value` rounded to `digits` significant digits (plain
-/// notation for magnitudes 1e−4…1e12, exponent notation otherwise).
+/// notation for magnitudes 1e−4…1e12, exponent notation otherwise). Not the table
+/// formatter `mavpc_render::tables::format_significant`, which pads to `digits`
+/// figures for display (0.521 → `0.5210000000` at 10 digits, here `0.521`).
 pub fn format_significant(value: f64, digits: usize) -> String {
     let rounded: f64 = format!("{:.*e}", digits.saturating_sub(1), value)
         .parse()

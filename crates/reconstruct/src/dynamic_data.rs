@@ -23,10 +23,10 @@ use mavpc_aero::tunnel::{
     AerodynamicCoefficient, DynamicFactor, DynamicFamily, DynamicRun, PointType, TurbulenceGrid,
 };
 use mavpc_numerics::linsys::Matrix;
+use mavpc_numerics::probability::sample_rng;
 use mavpc_numerics::regression::{fit_ols, Factor, ResponseSurface, Units};
 use mavpc_published::PublishedDocument;
 use rand::seq::SliceRandom;
-use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
@@ -271,12 +271,6 @@ impl DynamicNoise {
     }
 }
 
-fn stream(seed: u64, id: u64) -> ChaCha8Rng {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(id);
-    rng
-}
-
 /// The first of a family's four ChaCha8 streams: CL, CD and CM noise, then the
 /// run order.
 fn family_stream(family: DynamicFamily) -> u64 {
@@ -300,7 +294,7 @@ pub fn generate_dynamic(
     });
     let responses = family_responses(truth, family, &surface, &natural, noise)?;
     let mut run_order: Vec<u32> = (1..=n as u32).collect();
-    run_order.shuffle(&mut stream(noise.seed, family_stream(family) + 3));
+    run_order.shuffle(&mut sample_rng(noise.seed, family_stream(family) + 3));
     let dynamic_pressure_pa = 0.5 * design.air_density_kg_m3 * design.airspeed_m_s.powi(2);
     let q_s = dynamic_pressure_pa * design.reference_area_m2;
     let value_of = |factor: DynamicFactor, i: usize| match factors.iter().position(|&f| f == factor)
@@ -362,7 +356,7 @@ fn family_responses(
     for (c, &coefficient) in AerodynamicCoefficient::ALL.iter().enumerate() {
         let response = truth.response(family, coefficient)?;
         let mean = true_response(surface, natural, response)?;
-        let mut rng = stream(noise.seed, family_stream(family) + c as u64);
+        let mut rng = sample_rng(noise.seed, family_stream(family) + c as u64);
         let e = response_noise(&full_model, noise, coefficient, &mut rng)?;
         responses.insert(
             coefficient,

@@ -8,9 +8,9 @@
 
 use super::ParametricMcError;
 use mavpc_numerics::linsys::{eigen, expm, Matrix, ParametricStateSpace, Signal, Vector};
+use mavpc_numerics::probability::sample_rng;
 use mavpc_numerics::statistics::MeanInterval;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::Rng;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 use statrs::distribution::{ChiSquared, ContinuousCDF};
@@ -19,11 +19,7 @@ use statrs::distribution::{ChiSquared, ContinuousCDF};
 /// of `seed` (so a sample does not depend on how many are drawn).
 pub fn gaussian_parameter_samples(sigma: f64, n_samples: usize, seed: u64) -> Vec<f64> {
     (0..n_samples)
-        .map(|j| {
-            let mut rng = ChaCha8Rng::seed_from_u64(seed);
-            rng.set_stream(j as u64);
-            sigma * rng.sample::<f64, _>(StandardNormal)
-        })
+        .map(|j| sigma * sample_rng(seed, j as u64).sample::<f64, _>(StandardNormal))
         .collect()
 }
 

@@ -20,18 +20,13 @@ pub enum RenderError {
 
 /// The figure as PNG bytes.
 pub fn render_png(fig: &Figure) -> Result<Vec<u8>, RenderError> {
-    let draw_err = |message: String| RenderError::Draw {
-        caption: fig.caption.clone(),
-        message,
-    };
-    style::ensure_font().map_err(draw_err)?;
+    style::ensure_font().map_err(|message| draw_error(fig, message))?;
     let (w, h) = (fig.width_px, fig.height_px);
     let mut rgb = vec![0u8; w as usize * h as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
-        draw(&root, fig).map_err(|e| draw_err(e.to_string()))?;
-        root.present().map_err(|e| draw_err(e.to_string()))?;
-    }
+    draw_and_present(
+        &BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area(),
+        fig,
+    )?;
     let png_err = |e: png::EncodingError| RenderError::Png {
         caption: fig.caption.clone(),
         message: e.to_string(),
@@ -49,19 +44,29 @@ pub fn render_png(fig: &Figure) -> Result<Vec<u8>, RenderError> {
 
 /// The figure as an SVG document.
 pub fn render_svg(fig: &Figure) -> Result<String, RenderError> {
-    let draw_err = |message: String| RenderError::Draw {
+    style::ensure_font().map_err(|message| draw_error(fig, message))?;
+    let mut svg = String::new();
+    draw_and_present(
+        &SVGBackend::with_string(&mut svg, (fig.width_px, fig.height_px)).into_drawing_area(),
+        fig,
+    )?;
+    Ok(svg)
+}
+
+fn draw_error(fig: &Figure, message: String) -> RenderError {
+    RenderError::Draw {
         caption: fig.caption.clone(),
         message,
-    };
-    style::ensure_font().map_err(draw_err)?;
-    let mut svg = String::new();
-    {
-        let root =
-            SVGBackend::with_string(&mut svg, (fig.width_px, fig.height_px)).into_drawing_area();
-        draw(&root, fig).map_err(|e| draw_err(e.to_string()))?;
-        root.present().map_err(|e| draw_err(e.to_string()))?;
     }
-    Ok(svg)
+}
+
+/// Draws the figure on `root` and presents it (writes the backend's output).
+fn draw_and_present<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+) -> Result<(), RenderError> {
+    draw(root, fig).map_err(|e| draw_error(fig, e.to_string()))?;
+    root.present().map_err(|e| draw_error(fig, e.to_string()))
 }
 
 type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
