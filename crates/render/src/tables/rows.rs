@@ -155,7 +155,7 @@ struct RowSerializer {
     cells: Vec<Cell>,
 }
 
-impl<'a> ser::Serializer for &'a mut RowSerializer {
+impl ser::Serializer for &mut RowSerializer {
     type Ok = ();
     type Error = RowError;
     type SerializeStruct = Self;
