@@ -19,6 +19,9 @@ use std::io;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
+/// How long [`Cache::lock`] waits for a busy lock before reporting another run.
+const LOCK_GRACE: std::time::Duration = std::time::Duration::from_secs(2);
+
 /// Part of every cache key; bump when artifact serialization, table or figure
 /// rendering changes for all steps at once.
 pub const ENGINE_KEY_VERSION: u32 = 3;
@@ -142,19 +145,32 @@ impl Cache {
 
     /// Holds the store's lock for as long as the returned file lives; a second
     /// `mavpc run` on the same results directory fails instead of racing.
+    ///
+    /// A lock that is busy is retried for [`LOCK_GRACE`] before giving up: a
+    /// process forked by this one (git, for the code version) shares the lock's
+    /// open file until it execs, so a lock just released can look held for a
+    /// moment on a loaded machine.
     pub fn lock(&self) -> io::Result<std::fs::File> {
         let f = std::fs::OpenOptions::new()
             .create(true)
             .truncate(false)
             .write(true)
             .open(self.dir.join("lock"))?;
-        match f.try_lock() {
-            Ok(()) => Ok(f),
-            Err(std::fs::TryLockError::WouldBlock) => Err(io::Error::other(format!(
-                "another mavpc run holds {}; wait for it to finish",
-                self.dir.join("lock").display()
-            ))),
-            Err(std::fs::TryLockError::Error(e)) => Err(e),
+        let started = std::time::Instant::now();
+        loop {
+            match f.try_lock() {
+                Ok(()) => return Ok(f),
+                Err(std::fs::TryLockError::WouldBlock) if started.elapsed() < LOCK_GRACE => {
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                }
+                Err(std::fs::TryLockError::WouldBlock) => {
+                    return Err(io::Error::other(format!(
+                        "another mavpc run holds {}; wait for it to finish",
+                        self.dir.join("lock").display()
+                    )))
+                }
+                Err(std::fs::TryLockError::Error(e)) => return Err(e),
+            }
         }
     }
 
@@ -255,6 +271,28 @@ impl Cache {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_held_lock_is_waited_for_then_reported() {
+        let dir = tempdir("lock");
+        let cache = Cache::open(&dir).unwrap();
+        let held = cache.lock().unwrap();
+        let t0 = std::time::Instant::now();
+        let err = cache.lock().unwrap_err();
+        assert!(
+            t0.elapsed() >= LOCK_GRACE,
+            "gave up after {:?}",
+            t0.elapsed()
+        );
+        assert!(err.to_string().contains("another mavpc run holds"), "{err}");
+        // Released within the grace period: the waiting run gets it.
+        let releaser = std::thread::spawn(move || {
+            std::thread::sleep(std::time::Duration::from_millis(200));
+            drop(held);
+        });
+        assert!(cache.lock().is_ok());
+        releaser.join().unwrap();
+    }
 
     #[test]
     fn objects_round_trip_and_corruption_is_detected() {
