@@ -244,9 +244,22 @@ impl Project {
         self.run_with(RunOptions::default())
     }
 
-    /// Every published file (outside the cache) with its bytes.
+    /// Every published file (outside the cache) with its bytes; the manifest
+    /// without the measured step costs, which differ between runs.
     fn published(&self) -> BTreeMap<String, Vec<u8>> {
-        common::published_files(&self.dir, &[])
+        let mut files = common::published_files(&self.dir, &[]);
+        if let Some(m) = files.get_mut("results/manifest.json") {
+            let mut v: serde_json::Value = serde_json::from_slice(m).unwrap();
+            for step in v["steps"].as_object_mut().unwrap().values_mut() {
+                step.as_object_mut().unwrap().remove("cost");
+            }
+            *m = serde_json::to_vec_pretty(&v).unwrap();
+        }
+        files
+    }
+
+    fn manifest_bytes(&self) -> Vec<u8> {
+        std::fs::read(self.dir.join("results/manifest.json")).unwrap()
     }
 }
 
@@ -303,8 +316,13 @@ fn first_run_runs_everything_in_order_and_rerun_is_all_cached() {
         b"{\n  \"total\": 15.0\n}\n"
     );
 
+    let manifest = project.manifest_bytes();
     let second = project.run();
     assert!(ran(&second).is_empty(), "rerun ran {:?}", ran(&second));
+    assert!(
+        project.manifest_bytes() == manifest,
+        "the manifest of a no-op run is unchanged"
+    );
     assert!(second.outcomes.iter().all(|(_, o)| *o == Outcome::Cached));
     assert_same_files(
         &project.published(),
@@ -411,6 +429,14 @@ fn deleted_published_files_are_restored_and_corrupted_objects_rebuilt() {
     let mut bytes = std::fs::read(&object).unwrap();
     bytes[0] ^= 0x20;
     std::fs::write(&object, &bytes).unwrap();
+    // Same size, other content: caught by the hash, and rebuilt from the
+    // published file, whose hash matches the manifest, without rerunning.
+    assert!(ran(&project.run()).is_empty());
+    assert_eq!(std::fs::read(&object).unwrap()[0], bytes[0] ^ 0x20);
+    // With the published copy damaged too, the step reruns.
+    std::fs::write(&object, &bytes).unwrap();
+    let published = project.dir.join("results/tables/table_b.csv");
+    std::fs::write(&published, "edited\n").unwrap();
     let status = Engine::new(&project.pipeline()).status(&[], false).unwrap();
     match &status.steps.iter().find(|(n, _)| n == "b").unwrap().1 {
         Freshness::Stale { reasons } => assert!(reasons[0].contains("corrupted"), "{reasons:?}"),
@@ -421,6 +447,7 @@ fn deleted_published_files_are_restored_and_corrupted_objects_rebuilt() {
 
     // So does a deleted one.
     std::fs::remove_file(&object).unwrap();
+    std::fs::write(&published, "edited\n").unwrap();
     assert_eq!(ran(&project.run()), vec!["b"]);
     assert_same_files(&project.published(), &reference, "restored outputs");
 }
@@ -678,4 +705,210 @@ fn malformed_pipelines_get_specific_located_errors() {
             "the message names the file: {e}"
         );
     }
+}
+
+/// Copies the project without its cache, as `git clone` would give it.
+fn clone_without_cache(from: &Project, tag: &str) -> Project {
+    let to = Project::new(tag, 0, "");
+    std::fs::remove_dir_all(&to.dir).unwrap();
+    common::copy_dir(&from.dir, &to.dir);
+    std::fs::remove_dir_all(to.dir.join("results/.cache")).unwrap();
+    to
+}
+
+fn overridden(project: &Project, set: &[&str], results: Option<&str>) -> Pipeline {
+    Pipeline::load_with(
+        &project.dir.join("pipeline.yaml"),
+        &registry(),
+        &mavpc_engine::Overrides {
+            set: set.iter().map(|s| s.to_string()).collect(),
+            results: results.map(|r| project.dir.join(r)),
+        },
+    )
+    .unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn a_fresh_clone_is_fresh_and_one_set_reruns_exactly_its_downstream() {
+    let original = Project::new("lock", 0, "");
+    original.run();
+    let clone = clone_without_cache(&original, "lock-clone");
+    let committed = clone.published();
+    let manifest = clone.manifest_bytes();
+
+    let status = Engine::new(&clone.pipeline()).status(&[], false).unwrap();
+    for (name, f) in &status.steps {
+        assert!(matches!(f, Freshness::Fresh { .. }), "{name}: {f:?}");
+    }
+    let summary = clone.run();
+    assert!(ran(&summary).is_empty(), "ran {:?}", ran(&summary));
+    assert_same_files(&clone.published(), &committed, "a no-op run in a clone");
+    assert!(
+        clone.manifest_bytes() == manifest,
+        "the clone's manifest is unchanged"
+    );
+
+    // An override reruns exactly its downstream, publishing elsewhere.
+    let p = overridden(&clone, &["b.factor=5"], Some("experiments/b5"));
+    let summary = Engine::new(&p)
+        .run(&RunOptions::default(), &SilentReporter)
+        .unwrap();
+    assert_eq!(ran(&summary), vec!["b", "total", "plot"]);
+    assert_same_files(&clone.published(), &committed, "the committed outputs");
+    let exp = |f: &str| std::fs::read_to_string(clone.dir.join("experiments/b5").join(f));
+    assert_eq!(
+        exp("models/eq_total.json").unwrap(),
+        "{\n  \"total\": 23.0\n}\n"
+    );
+    assert!(
+        exp("tables/table_lone.csv").is_ok(),
+        "cached steps are published too"
+    );
+    let manifest: serde_json::Value = serde_json::from_str(&exp("manifest.json").unwrap()).unwrap();
+    assert_eq!(manifest["overrides"], serde_json::json!(["b.factor=5"]));
+    assert_eq!(manifest["steps"]["b"]["params"]["factor"], 5.0);
+}
+
+#[test]
+fn an_edited_committed_file_makes_its_step_stale_in_a_clone() {
+    let original = Project::new("lock-edit", 0, "");
+    original.run();
+    let clone = clone_without_cache(&original, "lock-edit-clone");
+    std::fs::write(clone.dir.join("results/tables/table_a.md"), "edited\n").unwrap();
+    let status = Engine::new(&clone.pipeline()).status(&[], false).unwrap();
+    let state = |n: &str| status.steps.iter().find(|(s, _)| s == n).unwrap().1.clone();
+    match state("a") {
+        Freshness::Stale { reasons } => assert_eq!(
+            reasons,
+            vec!["committed file `results/tables/table_a.md` differs from the manifest"]
+        ),
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(state("b"), Freshness::Fresh { .. }));
+    // It reruns, reproduces its artifacts, and nothing downstream reruns.
+    assert_eq!(ran(&clone.run()), vec!["a"]);
+    assert_same_files(&clone.published(), &original.published(), "restored");
+}
+
+#[test]
+fn set_overrides_are_type_checked_with_located_errors() {
+    let project = Project::new("set", 0, "");
+    let error = |set: &str| {
+        Pipeline::load_with(
+            &project.dir.join("pipeline.yaml"),
+            &registry(),
+            &mavpc_engine::Overrides {
+                set: vec![set.to_owned()],
+                results: None,
+            },
+        )
+        .err()
+        .unwrap_or_else(|| panic!("`{set}` accepted"))
+        .to_string()
+    };
+    assert_eq!(
+        error("b.factor=two"),
+        "--set b.factor=two: steps.b.params.factor: invalid type: string \"two\", expected f64 \
+         (see `mavpc steps scale` for the parameters)"
+    );
+    let unknown = error("b.fctor=2");
+    assert!(
+        unknown.starts_with("--set b.fctor=2: steps.b.params.fctor: unknown field `fctor`"),
+        "{unknown}"
+    );
+    assert!(error("bb.factor=2").contains("no step `bb` (did you mean `b`?)"));
+    assert!(error("b=2").contains("expected STEP.KEY=VALUE"));
+    // Values are YAML: a list, a quoted string.
+    let p = overridden(&project, &["b.factor=2.5", "b.table_id='table_x'"], None);
+    let b = &p.steps[p.index_of("b").unwrap()];
+    assert_eq!(b.params["factor"], 2.5);
+    assert_eq!(b.params["table_id"], "table_x");
+}
+
+#[test]
+fn downstream_selects_a_step_its_dependents_and_what_they_need() {
+    let project = Project::new("downstream", 0, "");
+    let summary = project.run_with(RunOptions {
+        downstream: vec!["total".into()],
+        ..Default::default()
+    });
+    let considered: Vec<&str> = summary.outcomes.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(considered, vec!["a", "b", "total", "plot"]);
+}
+
+#[test]
+fn the_committed_pipeline_schema_is_current_and_admits_the_shipped_pipeline() {
+    let schema = mavpc_engine::schema::pipeline_schema(&mavpc::registry());
+    let expected = serde_json::to_string_pretty(&schema).unwrap() + "\n";
+    let committed =
+        std::fs::read_to_string(common::repo().join("pipeline.schema.json")).unwrap_or_default();
+    assert!(
+        committed == expected,
+        "pipeline.schema.json is stale: run `mavpc schema > pipeline.schema.json`"
+    );
+    // Every step of pipeline.yaml matches its kind's schema by key, and every
+    // enum-valued parameter it sets is one of the listed variants.
+    let text = std::fs::read_to_string(common::repo().join("pipeline.yaml")).unwrap();
+    let pipeline: mavpc_yaml::JsonImage = mavpc_yaml::from_str(&text).unwrap();
+    let kinds = schema["properties"]["steps"]["additionalProperties"]["oneOf"]
+        .as_array()
+        .unwrap();
+    for (name, step) in pipeline.0["steps"].as_object().unwrap() {
+        let kind = kinds
+            .iter()
+            .find(|k| k["properties"]["kind"]["const"] == step["kind"])
+            .unwrap_or_else(|| panic!("{name}: kind not in the schema"));
+        let declared = &kind["properties"]["params"]["properties"];
+        for (key, value) in step["params"].as_object().into_iter().flatten() {
+            let p = &declared[key];
+            assert!(!p.is_null(), "{name}.params.{key} not in the schema");
+            if let Some(variants) = p["enum"].as_array() {
+                assert!(variants.contains(value), "{name}.params.{key} = {value}");
+            }
+        }
+    }
+}
+
+#[test]
+fn an_object_corrupted_in_place_with_its_size_and_mtime_kept_is_caught() {
+    let project = Project::new("stat", 0, "");
+    project.run();
+    project.run(); // the second run trusts fingerprints recorded by the first
+    let reference = project.published();
+    let manifest: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(project.dir.join("results/manifest.json")).unwrap())
+            .unwrap();
+    let hash = manifest["artifacts"]["results/tables/table_b.csv"]["hash"]
+        .as_str()
+        .unwrap()
+        .to_owned();
+    let object = project
+        .dir
+        .join("results/.cache/objects")
+        .join(&hash[..2])
+        .join(&hash);
+    // The object and its published copy, each flipped in one byte with the
+    // size and modification time put back.
+    for path in [object, project.dir.join("results/tables/table_b.csv")] {
+        let mtime = std::fs::metadata(&path).unwrap().modified().unwrap();
+        let mut bytes = std::fs::read(&path).unwrap();
+        bytes[0] ^= 0x20;
+        std::fs::write(&path, &bytes).unwrap();
+        let f = std::fs::File::options().write(true).open(&path).unwrap();
+        f.set_modified(mtime).unwrap();
+        assert_eq!(std::fs::metadata(&path).unwrap().modified().unwrap(), mtime);
+    }
+    let status = Engine::new(&project.pipeline()).status(&[], false).unwrap();
+    match &status.steps.iter().find(|(n, _)| n == "b").unwrap().1 {
+        Freshness::Stale { reasons } => assert!(reasons[0].contains("corrupted"), "{reasons:?}"),
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(ran(&project.run()), vec!["b"]);
+    assert_same_files(&project.published(), &reference, "restored outputs");
+    // `--verify` hashes everything, and finds all intact now.
+    let verified = project.run_with(RunOptions {
+        verify: true,
+        ..Default::default()
+    });
+    assert!(ran(&verified).is_empty());
 }

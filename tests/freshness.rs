@@ -1,7 +1,11 @@
 //! The committed `results/` and `paper_figures/` are what the pipeline produces
 //! from the committed data: regenerate everything in a scratch copy and compare
 //! byte for byte (tables, models, REPORT.md, figures; the manifest without the
-//! git revision, which a scratch copy outside git cannot know).
+//! git revision, which a scratch copy outside git cannot know, and the
+//! measured costs).
+//!
+//! And a clone is fresh: the committed files match the committed manifest, so
+//! a copy without the cache has nothing to run.
 //!
 //! When this fails after a deliberate change, regenerate and commit:
 //! `cargo run --release -- run pipeline.yaml`.
@@ -9,15 +13,48 @@
 mod common;
 
 use common::{copy_dir, published_files, repo};
-use mavpc_engine::{Engine, Pipeline, RunOptions, SilentReporter};
+use mavpc_engine::{Engine, Freshness, Pipeline, RunOptions, SilentReporter};
 
-/// The manifest with every `produced_by` removed.
+#[test]
+fn a_clone_without_the_cache_is_fresh_and_a_run_is_a_no_op() {
+    let dir = std::env::temp_dir().join(format!("mavpc-clone-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    for d in ["data", "results", "paper_figures"] {
+        copy_dir(&repo().join(d), &dir.join(d));
+    }
+    let _ = std::fs::remove_dir_all(dir.join("results/.cache"));
+    std::fs::copy(repo().join("pipeline.yaml"), dir.join("pipeline.yaml")).unwrap();
+    let committed = published_files(&dir, &[]);
+    let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::registry()).unwrap();
+    let status = Engine::new(&p).status(&[], false).unwrap();
+    let stale: Vec<_> = status
+        .steps
+        .iter()
+        .filter(|(_, f)| !matches!(f, Freshness::Fresh { .. }))
+        .collect();
+    assert!(stale.is_empty(), "stale in a clone: {stale:?}");
+    let summary = Engine::new(&p)
+        .run(&RunOptions::default(), &SilentReporter)
+        .unwrap();
+    let ran: Vec<_> = summary
+        .outcomes
+        .iter()
+        .filter(|(_, o)| !matches!(o, mavpc_engine::Outcome::Cached))
+        .collect();
+    assert!(ran.is_empty(), "a run in a clone ran {ran:?}");
+    let after = published_files(&dir, &[]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(after == committed, "a no-op run changed published files");
+}
+
+/// The manifest with every `produced_by` and `cost` removed.
 fn manifest_without_producers(bytes: &[u8]) -> serde_json::Value {
     let mut v: serde_json::Value = serde_json::from_slice(bytes).expect("manifest is JSON");
     if let Some(steps) = v.get_mut("steps").and_then(|s| s.as_object_mut()) {
         for step in steps.values_mut() {
             if let Some(o) = step.as_object_mut() {
                 o.remove("produced_by");
+                o.remove("cost");
             }
         }
     }

@@ -6,7 +6,16 @@
 //! last/<step>.json     the key material of each step's last run (for `status`)
 //! tmp/                 files being written (renamed into place when complete)
 //! lock                 held by a running `mavpc run`
+//! stat.json            fingerprints of files whose content was verified
 //! ```
+//!
+//! Verifying a file hashes it, unless its fingerprint — size, mtime, ctime and
+//! inode — equals the one recorded when its content last verified. Any write
+//! to a file moves its ctime, which no tool can set back, so an object edited
+//! in place (even with its size and mtime restored) is hashed again and
+//! caught. What the fingerprint cannot see is damage below the file system
+//! (bit rot, a disk written behind its back): `mavpc run --verify` hashes
+//! everything regardless.
 //!
 //! Every file is written to `tmp/` and renamed, so a run killed at any moment
 //! leaves either the old file or the complete new one. A step record is written
@@ -17,14 +26,15 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::Mutex;
 
 /// How long [`Cache::lock`] waits for a busy lock before reporting another run.
 const LOCK_GRACE: std::time::Duration = std::time::Duration::from_secs(2);
 
 /// Part of every cache key; bump when artifact serialization, table or figure
 /// rendering changes for all steps at once.
-pub const ENGINE_KEY_VERSION: u32 = 3;
+pub const ENGINE_KEY_VERSION: u32 = 4;
 
 /// Hex BLAKE3 hash of `bytes`.
 pub fn hash_bytes(bytes: &[u8]) -> String {
@@ -93,12 +103,35 @@ pub struct ArtifactRecord {
     pub files: Vec<PublishedFile>,
 }
 
+/// What a step's run took: its own wall time from the moment it started on a
+/// worker (no queueing), and the CPU time of the thread that ran it (work it
+/// spreads over the pool's other threads is not counted). Both in seconds,
+/// rounded to milliseconds so that they read back from JSON exactly.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StepCost {
+    pub wall_s: f64,
+    pub cpu_s: f64,
+}
+
+impl StepCost {
+    pub fn new(wall_s: f64, cpu_s: f64) -> Self {
+        let ms = |s: f64| (s * 1e3).round() / 1e3;
+        Self {
+            wall_s: ms(wall_s),
+            cpu_s: ms(cpu_s),
+        }
+    }
+}
+
 /// What the run with a given key produced.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StepRecord {
     pub key: String,
     pub material: KeyMaterial,
     pub produced_by: Producer,
+    /// What the run took (None for a record rebuilt from committed files).
+    #[serde(default)]
+    pub cost: Option<StepCost>,
     pub artifacts: BTreeMap<String, ArtifactRecord>,
 }
 
@@ -113,10 +146,47 @@ pub enum ObjectError {
     Io(String, io::Error),
 }
 
+/// What identifies a file's content without reading it: (size, mtime ns,
+/// ctime ns, inode), with the hash its content had.
+type Fingerprint = (u64, i128, i128, u64);
+
+/// Fingerprints of verified files, by path.
+#[derive(Default, Serialize, Deserialize)]
+struct StatIndex {
+    files: BTreeMap<String, (Fingerprint, String)>,
+}
+
 /// The store.
 pub struct Cache {
     dir: PathBuf,
     counter: AtomicU64,
+    stats: Mutex<StatIndex>,
+    /// Whether `stats` gained entries since it was read.
+    stats_changed: AtomicBool,
+    /// Hash every file, trusting no fingerprint (`run --verify`).
+    verify_all: AtomicBool,
+}
+
+/// The fingerprint of the file at `path`.
+fn fingerprint(path: &Path) -> Option<Fingerprint> {
+    let m = std::fs::metadata(path).ok()?;
+    let ns = |t: std::io::Result<std::time::SystemTime>| -> Option<i128> {
+        let d = t.ok()?.duration_since(std::time::UNIX_EPOCH).ok()?;
+        Some(d.as_nanos() as i128)
+    };
+    #[cfg(unix)]
+    let (ctime, ino) = {
+        use std::os::unix::fs::MetadataExt;
+        (
+            m.ctime() as i128 * 1_000_000_000 + m.ctime_nsec() as i128,
+            m.ino(),
+        )
+    };
+    // Without a ctime every file is hashed: no fingerprint is recorded.
+    #[cfg(not(unix))]
+    return None;
+    #[cfg(unix)]
+    Some((m.len(), ns(m.modified())?, ctime, ino))
 }
 
 impl Cache {
@@ -125,18 +195,66 @@ impl Cache {
         for sub in ["objects", "steps", "last", "tmp"] {
             std::fs::create_dir_all(dir.join(sub))?;
         }
-        Ok(Self {
-            dir: dir.to_path_buf(),
-            counter: AtomicU64::new(0),
-        })
+        Ok(Self::at(dir))
     }
 
     /// Opens the store only if it exists (read-only commands never create it).
     pub fn open_existing(dir: &Path) -> Option<Self> {
-        dir.join("steps").is_dir().then(|| Self {
+        dir.join("steps").is_dir().then(|| Self::at(dir))
+    }
+
+    fn at(dir: &Path) -> Self {
+        let stats = std::fs::read(dir.join("stat.json"))
+            .ok()
+            .and_then(|b| serde_json::from_slice(&b).ok())
+            .unwrap_or_default();
+        Self {
             dir: dir.to_path_buf(),
             counter: AtomicU64::new(0),
-        })
+            stats: Mutex::new(stats),
+            stats_changed: AtomicBool::new(false),
+            verify_all: AtomicBool::new(false),
+        }
+    }
+
+    /// Hash every file from now on, trusting no recorded fingerprint.
+    pub fn verify_everything(&self) {
+        self.verify_all.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether the file at `path` has the content `object`: by its fingerprint
+    /// when that is unchanged since its content last verified, else by hashing
+    /// it (and recording the fingerprint if it matches).
+    pub fn file_matches(&self, path: &Path, object: &ObjectRef) -> bool {
+        let key = path.to_string_lossy().into_owned();
+        let print = fingerprint(path);
+        if !self.verify_all.load(Ordering::Relaxed) {
+            let stats = self.stats.lock().expect("stat index lock");
+            if let (Some(p), Some((known, hash))) = (print, stats.files.get(&key)) {
+                if *known == p && *hash == object.object && p.0 == object.size {
+                    return true;
+                }
+            }
+        }
+        let intact = std::fs::read(path)
+            .is_ok_and(|b| b.len() as u64 == object.size && hash_bytes(&b) == object.object);
+        if let (true, Some(p)) = (intact, print) {
+            let mut stats = self.stats.lock().expect("stat index lock");
+            stats.files.insert(key, (p, object.object.clone()));
+            self.stats_changed.store(true, Ordering::Relaxed);
+        }
+        intact
+    }
+
+    /// Writes the fingerprints learnt in this session (call holding the lock).
+    pub fn save_stats(&self) -> io::Result<()> {
+        if !self.stats_changed.load(Ordering::Relaxed) {
+            return Ok(());
+        }
+        let mut stats = self.stats.lock().expect("stat index lock");
+        stats.files.retain(|p, _| Path::new(p).exists());
+        let bytes = serde_json::to_vec(&*stats).map_err(io::Error::other)?;
+        self.write_atomic(&self.dir.join("stat.json"), &bytes)
     }
 
     pub fn dir(&self) -> &Path {
@@ -195,19 +313,19 @@ impl Cache {
             .join(format!("{}-{n}", std::process::id()))
     }
 
-    /// Stores `bytes`, returning their reference.
+    /// Stores `bytes`, returning their reference; an existing object of that
+    /// hash is kept if it verifies, and rewritten if it is damaged.
     pub fn put(&self, bytes: &[u8]) -> io::Result<ObjectRef> {
-        let hash = hash_bytes(bytes);
-        let path = self.object_path(&hash);
-        let intact = std::fs::metadata(&path).is_ok_and(|m| m.len() == bytes.len() as u64);
-        if !intact {
+        let r = ObjectRef {
+            object: hash_bytes(bytes),
+            size: bytes.len() as u64,
+        };
+        if self.verify(&r).is_err() {
+            let path = self.object_path(&r.object);
             std::fs::create_dir_all(path.parent().expect("objects have a parent"))?;
             self.write_atomic(&path, bytes)?;
         }
-        Ok(ObjectRef {
-            object: hash,
-            size: bytes.len() as u64,
-        })
+        Ok(r)
     }
 
     /// The bytes of an object, verified against its hash.
@@ -222,9 +340,20 @@ impl Cache {
         Ok(bytes)
     }
 
-    /// Checks that an object is present and intact.
+    /// Checks that an object is present and intact (by its fingerprint when
+    /// that is unchanged since it last verified).
     pub fn verify(&self, r: &ObjectRef) -> Result<(), ObjectError> {
-        self.get(r).map(drop)
+        let path = self.object_path(&r.object);
+        if self.file_matches(&path, r) {
+            return Ok(());
+        }
+        match std::fs::metadata(&path) {
+            Err(e) if e.kind() == io::ErrorKind::NotFound => {
+                Err(ObjectError::Missing(r.object.clone()))
+            }
+            Err(e) => Err(ObjectError::Io(r.object.clone(), e)),
+            Ok(_) => Err(ObjectError::Corrupted(r.object.clone())),
+        }
     }
 
     /// Writes `bytes` to `dest` through a temporary file and a rename.
@@ -302,8 +431,9 @@ mod tests {
         assert_eq!(cache.get(&r).unwrap(), b"hello");
         std::fs::write(cache.object_path(&r.object), b"hellO").unwrap();
         assert!(matches!(cache.get(&r), Err(ObjectError::Corrupted(_))));
-        // Putting the same content again repairs a damaged object of the same size
-        // only if its size differs; verification is what guards use.
+        // Putting the same content again repairs a damaged object.
+        cache.put(b"hello").unwrap();
+        assert_eq!(cache.get(&r).unwrap(), b"hello");
         std::fs::remove_file(cache.object_path(&r.object)).unwrap();
         assert!(matches!(cache.get(&r), Err(ObjectError::Missing(_))));
         cache.put(b"hello").unwrap();

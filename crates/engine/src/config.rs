@@ -167,6 +167,17 @@ impl StepInstance {
     }
 }
 
+/// What the command line changes on top of the pipeline file.
+#[derive(Debug, Clone, Default)]
+pub struct Overrides {
+    /// `STEP.KEY=VALUE` (KEY may be a dotted path into the step's params; VALUE
+    /// is YAML: `7`, `[2, 1, 1]`, `thesis`).
+    pub set: Vec<String>,
+    /// Publish into this directory (figures in its `paper_figures/`) instead of
+    /// the pipeline's; the cache stays the pipeline's.
+    pub results: Option<PathBuf>,
+}
+
 /// A validated pipeline: steps in declaration order plus a topological order.
 pub struct Pipeline {
     /// Directory of the pipeline file; input paths are relative to it.
@@ -175,6 +186,11 @@ pub struct Pipeline {
     pub file: String,
     pub results_dir: PathBuf,
     pub figures_dir: PathBuf,
+    /// The content-addressed store: the pipeline's own `results_dir/.cache`,
+    /// shared by runs publishing elsewhere (`--results`).
+    pub cache_dir: PathBuf,
+    /// The `--set` overrides applied (recorded in the manifest).
+    pub overrides: Vec<String>,
     pub steps: Vec<StepInstance>,
     /// Step indices in execution order.
     pub order: Vec<usize>,
@@ -183,6 +199,15 @@ pub struct Pipeline {
 impl Pipeline {
     /// Reads and validates a pipeline file against the registered step kinds.
     pub fn load(path: &Path, registry: &Registry) -> Result<Self, ConfigError> {
+        Self::load_with(path, registry, &Overrides::default())
+    }
+
+    /// [`load`](Self::load) with command-line overrides.
+    pub fn load_with(
+        path: &Path,
+        registry: &Registry,
+        overrides: &Overrides,
+    ) -> Result<Self, ConfigError> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
             file: file.clone(),
@@ -203,7 +228,25 @@ impl Pipeline {
             })
             .unwrap_or(Path::new("."))
             .to_path_buf();
-        Self::parse(&text, &file, &root, registry)
+        let mut pipeline = Self::parse_with(&text, &file, &root, registry, &overrides.set)?;
+        if let Some(dir) = &overrides.results {
+            pipeline.results_dir = dir.clone();
+            pipeline.figures_dir = dir.join("paper_figures");
+            pipeline.check_unique_outputs(&Locator {
+                text: &text,
+                file: &file,
+            })?;
+        }
+        Ok(pipeline)
+    }
+
+    /// The manifest committed beside the cache: the lock file a fresh clone is
+    /// checked against.
+    pub fn lock_manifest(&self) -> PathBuf {
+        self.cache_dir
+            .parent()
+            .unwrap_or(&self.results_dir)
+            .join("manifest.json")
     }
 
     /// Validates pipeline text; `root` resolves input paths.
@@ -213,14 +256,32 @@ impl Pipeline {
         root: &Path,
         registry: &Registry,
     ) -> Result<Self, ConfigError> {
+        Self::parse_with(text, file, root, registry, &[])
+    }
+
+    /// [`parse`](Self::parse) with `--set STEP.KEY=VALUE` overrides applied to
+    /// the steps' params before they are type-checked.
+    pub fn parse_with(
+        text: &str,
+        file: &str,
+        root: &Path,
+        registry: &Registry,
+        set: &[String],
+    ) -> Result<Self, ConfigError> {
         let at = Locator { text, file };
-        let raw = read_raw_pipeline(&at)?;
+        let mut raw = read_raw_pipeline(&at)?;
+        let applied = set
+            .iter()
+            .map(|o| apply_override(&mut raw, o))
+            .collect::<Result<Vec<_>, _>>()?;
         // First pass: kinds and parameters (outputs depend on parameters).
         let prepared = raw
             .steps
             .0
             .iter()
-            .map(|(name, step)| prepare_step(&at, registry, name, step))
+            .map(|(name, step)| {
+                prepare_step(&at, registry, name, step).map_err(|e| blame_override(e, &applied))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         // Second pass: inputs, now that every step's outputs are known.
         let referents = Referents {
@@ -253,6 +314,8 @@ impl Pipeline {
             file: file.to_owned(),
             results_dir: dir(&raw.results_dir, "results"),
             figures_dir: dir(&raw.figures_dir, "paper_figures"),
+            cache_dir: dir(&raw.results_dir, "results").join(".cache"),
+            overrides: set.to_vec(),
             steps,
             order,
         };
@@ -342,6 +405,98 @@ fn read_raw_pipeline(at: &Locator) -> Result<RawPipeline, ConfigError> {
         ));
     }
     Ok(raw)
+}
+
+/// An applied `--set`: as written, and the key path it sets
+/// (`steps.STEP.params.KEY…`).
+struct Applied<'a> {
+    written: &'a str,
+    key: Vec<String>,
+}
+
+/// Sets `STEP.KEY=VALUE` in the raw pipeline; VALUE is read as YAML.
+fn apply_override<'a>(raw: &mut RawPipeline, written: &'a str) -> Result<Applied<'a>, ConfigError> {
+    let error = |kind, key: String, message: String| ConfigError {
+        file: format!("--set {written}"),
+        line: None,
+        column: None,
+        key,
+        kind,
+        message,
+    };
+    let (path, value) = written.split_once('=').ok_or_else(|| {
+        error(
+            ConfigErrorKind::Syntax,
+            String::new(),
+            "expected STEP.KEY=VALUE".into(),
+        )
+    })?;
+    let mut keys = path.trim().split('.');
+    let step_name = keys.next().unwrap_or_default();
+    let params: Vec<&str> = keys.collect();
+    if params.is_empty() || params.iter().any(|k| k.is_empty()) {
+        return Err(error(
+            ConfigErrorKind::Syntax,
+            String::new(),
+            "expected STEP.KEY=VALUE".into(),
+        ));
+    }
+    let Some(step) = raw.steps.0.iter_mut().find(|(n, _)| n == step_name) else {
+        let names: Vec<&str> = raw.steps.0.iter().map(|(n, _)| n.as_str()).collect();
+        return Err(error(
+            ConfigErrorKind::UnknownKind,
+            format!("steps.{step_name}"),
+            format!(
+                "no step `{step_name}`{}; steps: {}",
+                did_you_mean(step_name, &names),
+                names.join(", ")
+            ),
+        ));
+    };
+    let parsed: JsonImage = mavpc_yaml::from_str(value).map_err(|e| {
+        error(
+            ConfigErrorKind::Params,
+            format!("steps.{step_name}.params.{}", params.join(".")),
+            format!("the value is not YAML: {}", e.message),
+        )
+    })?;
+    let mut node = &mut step.1.params.0;
+    for k in &params {
+        if !node.is_object() {
+            *node = serde_json::Value::Object(Default::default());
+        }
+        node = node
+            .as_object_mut()
+            .expect("made an object")
+            .entry(k.to_string())
+            .or_insert(serde_json::Value::Null);
+    }
+    *node = parsed.0;
+    let mut key = vec![
+        "steps".to_owned(),
+        step_name.to_owned(),
+        "params".to_owned(),
+    ];
+    key.extend(params.iter().map(|k| k.to_string()));
+    Ok(Applied { written, key })
+}
+
+/// A parameter error at (or inside) a key some `--set` wrote names that
+/// override instead of a line of the pipeline file.
+fn blame_override(mut e: ConfigError, applied: &[Applied]) -> ConfigError {
+    let culprit = applied.iter().rev().find(|a| {
+        let k = a.key.join(".");
+        let leaf = a.key.last().map_or("", String::as_str);
+        e.key == k
+            || e.key.starts_with(&format!("{k}."))
+            || (k.starts_with(&format!("{}.", e.key)) && e.message.contains(&format!("`{leaf}`")))
+    });
+    if let Some(a) = culprit {
+        e.file = format!("--set {}", a.written);
+        e.line = None;
+        e.column = None;
+    }
+    e
 }
 
 /// One step's registered kind and its typed parameters (which fix its outputs).

@@ -33,6 +33,22 @@ pub fn topological_order(deps: &[Vec<usize>]) -> Result<Vec<usize>, Vec<usize>> 
     }
 }
 
+/// Per step, the length of the longest path from it to the end of the graph,
+/// weighting each step by its cost (`costs[i]`, e.g. its last run's seconds):
+/// the step's own cost plus the largest such length among its consumers.
+/// `order` is a topological order. Scheduling the ready step with the longest
+/// path first starts the critical path as early as possible.
+pub fn critical_path(deps: &[Vec<usize>], order: &[usize], costs: &[f64]) -> Vec<f64> {
+    let mut length = costs.to_vec();
+    for &i in order.iter().rev() {
+        let through = length[i];
+        for &d in &deps[i] {
+            length[d] = length[d].max(costs[d] + through);
+        }
+    }
+    length
+}
+
 /// A cycle among the steps left over by Kahn's algorithm (depth-first walk
 /// along unsatisfied dependencies until a step repeats).
 fn find_cycle(deps: &[Vec<usize>], remaining: &[usize]) -> Vec<usize> {
@@ -92,6 +108,16 @@ pub fn downstream_closure(deps: &[Vec<usize>], sources: &[usize]) -> BTreeSet<us
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn critical_path_sums_the_costliest_chain_below_each_step() {
+        // 0 → 1 → 3 and 0 → 2 → 3, 4 alone; 2 is slow.
+        let deps = vec![vec![], vec![0], vec![0], vec![1, 2], vec![]];
+        let order = topological_order(&deps).unwrap();
+        let costs = [1.0, 1.0, 10.0, 2.0, 5.0];
+        let path = critical_path(&deps, &order, &costs);
+        assert_eq!(path, vec![13.0, 3.0, 12.0, 2.0, 5.0]);
+    }
 
     #[test]
     fn order_respects_dependencies_and_declaration() {

@@ -14,11 +14,16 @@ mod ids;
 pub mod manifest;
 mod progress;
 mod publish;
+mod rehydrate;
 mod runner;
+pub mod schema;
 mod step;
 
 pub use artifact::{Artifact, Outputs, UpstreamArtifact};
-pub use config::{ConfigError, ConfigErrorKind, Pipeline, SlotBinding, Source, StepInstance};
+pub use cache::StepCost;
+pub use config::{
+    ConfigError, ConfigErrorKind, Overrides, Pipeline, SlotBinding, Source, StepInstance,
+};
 pub use harness::StepRun;
 pub use ids::{ArtifactName, FigureId, ModelId, TableId, Untyped, ValueId};
 pub use progress::{

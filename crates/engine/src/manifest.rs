@@ -1,21 +1,34 @@
 //! `results/manifest.json`: for every published file, the step, cache key,
 //! input hashes, parameters and program version that produced it.
 //!
-//! The manifest carries no timestamps, so it changes only when an artifact
-//! does. Files a previous complete run published that the pipeline no longer
+//! It is also the project's lock file: each step entry holds the complete
+//! record of the run that produced its artifacts (key material, and per
+//! artifact its kind, identity hash, JSON-image object and published files),
+//! so a clone without `results/.cache` rebuilds the cache from the committed
+//! files, each verified against its hash (`rehydrate`).
+//!
+//! The manifest carries no timestamps; it changes only when a step reruns
+//! (its artifacts, producer or measured cost). Files a previous complete run published that the pipeline no longer
 //! produces (a step removed or renamed) are deleted, so `results/` never holds
 //! an artifact nothing accounts for.
 
-use super::cache::{Cache, InputHash, Producer, StepRecord};
+use super::cache::{ArtifactRecord, Cache, InputHash, KeyMaterial, Producer, StepCost, StepRecord};
 use super::config::Pipeline;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+/// The manifest format; 2 added the records (`engine`, `artifacts`, `cost`)
+/// and `overrides`.
+pub const FORMAT: u32 = 2;
+
 #[derive(Debug, Serialize, Deserialize)]
 pub struct Manifest {
     pub format: u32,
     pub pipeline: String,
+    /// `--set STEP.KEY=VALUE` overrides the run applied on top of the pipeline file.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub overrides: Vec<String>,
     /// Whether every step of the pipeline is current.
     pub complete: bool,
     pub steps: BTreeMap<String, StepEntry>,
@@ -27,12 +40,39 @@ pub struct Manifest {
 
 #[derive(Debug, Serialize, Deserialize)]
 pub struct StepEntry {
+    /// The engine's key version (part of the key material).
+    pub engine: u32,
     pub kind: String,
     pub version: u32,
     pub key: String,
     pub params: serde_json::Value,
     pub inputs: BTreeMap<String, Vec<InputHash>>,
     pub produced_by: Producer,
+    /// What the run took (absent for records rebuilt from a clone).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cost: Option<StepCost>,
+    /// Artifact name → kind, identity hash, JSON image and published files.
+    pub artifacts: BTreeMap<String, ArtifactRecord>,
+}
+
+impl StepEntry {
+    /// The step record this entry describes (the cache's form of it).
+    pub fn record(&self, step: &str) -> StepRecord {
+        StepRecord {
+            key: self.key.clone(),
+            material: KeyMaterial {
+                engine: self.engine,
+                step: step.to_owned(),
+                kind: self.kind.clone(),
+                version: self.version,
+                params: self.params.clone(),
+                inputs: self.inputs.clone(),
+            },
+            produced_by: self.produced_by.clone(),
+            cost: self.cost.clone(),
+            artifacts: self.artifacts.clone(),
+        }
+    }
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -49,9 +89,16 @@ pub fn path(pipeline: &Pipeline) -> PathBuf {
     pipeline.results_dir.join("manifest.json")
 }
 
-/// Reads an existing manifest.
+/// Reads an existing manifest (None if absent, unreadable or of another format).
 pub fn read(pipeline: &Pipeline) -> Option<Manifest> {
-    serde_json::from_slice(&std::fs::read(path(pipeline)).ok()?).ok()
+    read_path(&path(pipeline))
+}
+
+/// Reads the manifest at `path`.
+pub fn read_path(path: &std::path::Path) -> Option<Manifest> {
+    serde_json::from_slice::<Manifest>(&std::fs::read(path).ok()?)
+        .ok()
+        .filter(|m| m.format == FORMAT)
 }
 
 /// Writes the manifest for the given step records (None: not current).
@@ -72,12 +119,15 @@ pub fn write(
         steps.insert(
             step.name.clone(),
             StepEntry {
+                engine: r.material.engine,
                 kind: r.material.kind.clone(),
                 version: r.material.version,
                 key: r.key.clone(),
                 params: r.material.params.clone(),
                 inputs: r.material.inputs.clone(),
                 produced_by: r.produced_by.clone(),
+                cost: r.cost.clone(),
+                artifacts: r.artifacts.clone(),
             },
         );
         for (name, a) in &r.artifacts {
@@ -106,7 +156,8 @@ pub fn write(
         }
     }
     let manifest = Manifest {
-        format: 1,
+        format: FORMAT,
+        overrides: pipeline.overrides.clone(),
         pipeline: std::path::Path::new(&pipeline.file)
             .file_name()
             .map_or_else(

@@ -1,5 +1,6 @@
 //! Progress display: indicatif bars on a terminal, plain log lines otherwise.
 
+use crate::cache::StepCost;
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::collections::HashMap;
 use std::io::IsTerminal;
@@ -17,8 +18,9 @@ pub trait StepProgress: Send + Sync {
 pub enum Outcome {
     /// Its cached artifacts were current.
     Cached,
+    /// It ran; what it took.
     Ran {
-        seconds: f64,
+        cost: StepCost,
     },
     Failed {
         message: String,
@@ -50,7 +52,11 @@ pub fn default_reporter() -> Box<dyn Reporter> {
 fn outcome_line(step: &str, outcome: &Outcome) -> String {
     match outcome {
         Outcome::Cached => format!("cached  {step}"),
-        Outcome::Ran { seconds } => format!("done    {step} ({})", human_seconds(*seconds)),
+        Outcome::Ran { cost } => format!(
+            "done    {step} (wall {}, cpu {})",
+            human_seconds(cost.wall_s),
+            human_seconds(cost.cpu_s)
+        ),
         Outcome::Failed { message } => format!("FAILED  {step}: {message}"),
         Outcome::Skipped { upstream } => format!("skipped {step} (upstream `{upstream}` failed)"),
     }

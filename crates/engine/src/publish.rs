@@ -1,9 +1,17 @@
 //! Where artifacts are published, and their rendered forms.
 //!
 //! The naming scheme is fixed for reviewers and other tools:
-//! `results/tables/<id>.{csv,md,tex}`, `results/models/<id>.json`,
-//! `paper_figures/<id>.{png,svg}`, `results/<path>` for documents, and
+//! `results/tables/<id>.{csv,md,tex,json}`, `results/models/<id>.json`,
+//! `paper_figures/<id>.{png,svg}` with the figure's data in
+//! `results/figures/<id>.json`, `results/<path>` for documents, and
 //! `results/artifacts/<step>/<name>.json` for data other steps consume.
+//!
+//! Every artifact's JSON image (what downstream steps receive) is itself one
+//! of its published files — `<id>.json` for tables and figures, the file
+//! itself for models, values and internal data, and the text for documents
+//! (its JSON image is the JSON string of the file) — so a clone holding the
+//! committed files can rebuild every cache object byte-exactly and verify it
+//! against the manifest (see `rehydrate`).
 
 use super::artifact::Artifact;
 use super::step::Publish;
@@ -24,15 +32,16 @@ impl Layout {
     /// publishing the same file.
     pub fn paths(&self, publish: &Publish, step: &str, name: &str) -> Vec<String> {
         match publish {
-            Publish::Table(id) => ["csv", "md", "tex"]
+            Publish::Table(id) => ["csv", "md", "tex", "json"]
                 .iter()
                 .map(|e| format!("{}/tables/{id}.{e}", self.results))
                 .collect(),
             Publish::Model(id) => vec![format!("{}/models/{id}.json", self.results)],
-            Publish::Figure(id) => ["png", "svg"]
-                .iter()
-                .map(|e| format!("{}/{id}.{e}", self.figures))
-                .collect(),
+            Publish::Figure(id) => vec![
+                format!("{}/{id}.png", self.figures),
+                format!("{}/{id}.svg", self.figures),
+                format!("{}/figures/{id}.json", self.results),
+            ],
             Publish::Results(rel) => vec![format!("{}/{rel}", self.results)],
             Publish::Internal => vec![format!("{}/artifacts/{step}/{name}.json", self.results)],
         }
@@ -58,14 +67,21 @@ impl Layout {
         match (publish, artifact) {
             (Publish::Table(_), Artifact::Table(t)) => Ok(paths
                 .into_iter()
-                .zip([t.to_csv(), t.to_markdown(), t.to_latex()])
-                .map(|(p, s)| (p, s.into_bytes()))
+                .zip([
+                    t.to_csv().into_bytes(),
+                    t.to_markdown().into_bytes(),
+                    t.to_latex().into_bytes(),
+                    json.to_vec(),
+                ])
                 .collect()),
             (Publish::Table(_), _) => mismatch("a table"),
             (Publish::Figure(_), Artifact::Figure(f)) => {
                 let png = figures::render_png(f).map_err(|e| e.to_string())?;
                 let svg = figures::render_svg(f).map_err(|e| e.to_string())?;
-                Ok(paths.into_iter().zip([png, svg.into_bytes()]).collect())
+                Ok(paths
+                    .into_iter()
+                    .zip([png, svg.into_bytes(), json.to_vec()])
+                    .collect())
             }
             (Publish::Figure(_), _) => mismatch("a figure"),
             (Publish::Model(_), Artifact::Value(_)) => Ok(vec![(paths[0].clone(), json.to_vec())]),

@@ -6,10 +6,19 @@
 //! it runs once all its upstream steps are done, up to `jobs` at a time. Keys
 //! use upstream *artifact* hashes, so a rerun that reproduces the same
 //! artifacts does not invalidate anything downstream.
+//!
+//! A record missing from the cache but listed in the committed manifest is
+//! rebuilt from the committed files ([`rehydrate`](super::rehydrate)), so a
+//! fresh clone is fresh.
+//!
+//! Ready steps start in order of their critical path (the longest chain of
+//! last-run costs below them), and run as tasks of the one rayon pool their own
+//! parallel work uses: a step's parallel work goes first to its own worker's
+//! queue, so a small step is not queued behind a large one's tasks.
 
 use super::artifact::{Outputs, UpstreamArtifact};
 use super::cache::{
-    hash_bytes, ArtifactRecord, Cache, InputHash, KeyMaterial, ObjectRef, Producer, PublishedFile,
+    hash_bytes, ArtifactRecord, Cache, InputHash, KeyMaterial, Producer, PublishedFile, StepCost,
     StepRecord, ENGINE_KEY_VERSION,
 };
 use super::config::{Pipeline, Source, StepInstance};
@@ -17,6 +26,7 @@ use super::dag;
 use super::manifest;
 use super::progress::{Outcome, Reporter};
 use super::publish::{json_image, Layout};
+use super::rehydrate::{self, Committed};
 use super::step::{Input, InputFile, Inputs, StepContext};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
@@ -29,11 +39,16 @@ use std::time::Instant;
 pub struct RunOptions {
     /// Run only these steps (and whatever stale steps they need).
     pub only: Vec<String>,
+    /// Run only these steps and everything downstream of them (and whatever
+    /// stale steps those need).
+    pub downstream: Vec<String>,
     /// Rerun these steps even if their cache is current.
     pub force: Vec<String>,
     pub force_all: bool,
     /// Parallel steps (0: available cores).
     pub jobs: usize,
+    /// Hash every cache object and published file, trusting no fingerprint.
+    pub verify: bool,
 }
 
 /// The state of one step before running.
@@ -74,6 +89,8 @@ pub struct Engine<'p> {
     layout: Layout,
     cache_dir: PathBuf,
     deps: Vec<Vec<usize>>,
+    /// The records of the committed manifest (the lock file).
+    committed: Committed,
 }
 
 /// Input files read once per invocation, by project-relative path.
@@ -83,8 +100,9 @@ impl<'p> Engine<'p> {
     pub fn new(pipeline: &'p Pipeline) -> Self {
         Self {
             layout: pipeline.layout(),
-            cache_dir: pipeline.results_dir.join(".cache"),
+            cache_dir: pipeline.cache_dir.clone(),
             deps: pipeline.steps.iter().map(StepInstance::upstream).collect(),
+            committed: Committed::read(&pipeline.lock_manifest()),
             pipeline,
         }
     }
@@ -119,6 +137,15 @@ impl<'p> Engine<'p> {
     /// Freshness of every step without running anything (`mavpc status`,
     /// `mavpc run --dry-run`).
     pub fn status(&self, forced: &[String], force_all: bool) -> anyhow::Result<Status> {
+        Ok(self.status_records(forced, force_all)?.0)
+    }
+
+    /// [`status`](Self::status) with the fresh steps' records.
+    fn status_records(
+        &self,
+        forced: &[String],
+        force_all: bool,
+    ) -> anyhow::Result<(Status, Vec<Option<StepRecord>>)> {
         let forced: BTreeSet<usize> = self.indices(forced)?.into_iter().collect();
         let files = self.read_files(&(0..self.pipeline.steps.len()).collect())?;
         let cache = Cache::open_existing(&self.cache_dir);
@@ -132,7 +159,7 @@ impl<'p> Engine<'p> {
                 },
                 Ok(material) => {
                     let key = material.key();
-                    let valid = cache.as_ref().and_then(|c| valid_record(c, &key).ok());
+                    let valid = self.fresh_record(cache.as_ref(), &key, false);
                     match valid {
                         Some(record) if !force_all && !forced.contains(&i) => {
                             records[i] = Some(record);
@@ -142,25 +169,68 @@ impl<'p> Engine<'p> {
                             reasons: vec!["forced".into()],
                         },
                         _ => Freshness::Stale {
-                            reasons: explain(&material, cache.as_ref(), &key),
+                            reasons: self.explain(&material, cache.as_ref(), &key),
                         },
                     }
                 }
             };
             steps.push((step.name.clone(), freshness));
         }
-        Ok(Status { steps })
+        Ok((Status { steps }, records))
+    }
+
+    /// The intact record for `key`: the cache's, or else the committed one whose
+    /// files all verify — stored into the cache when `store` is set.
+    fn fresh_record(&self, cache: Option<&Cache>, key: &str, store: bool) -> Option<StepRecord> {
+        if let Some(record) = cache.and_then(|c| valid_record(c, key).ok()) {
+            return Some(self.relocate(record));
+        }
+        let record = self.committed.get(key)?;
+        let objects = rehydrate::objects(&self.pipeline.root, record).ok()?;
+        if store {
+            let cache = cache?;
+            for bytes in &objects {
+                cache.put(bytes).ok()?;
+            }
+            cache.put_record(record).ok()?;
+        }
+        Some(self.relocate(record.clone()))
+    }
+
+    /// `record` with its files at this pipeline's published paths: the cache is
+    /// shared by runs that publish elsewhere (`--results`), and a key does not
+    /// depend on where its artifacts are published.
+    fn relocate(&self, mut record: StepRecord) -> StepRecord {
+        let Some(step) = self
+            .pipeline
+            .index_of(&record.material.step)
+            .map(|i| &self.pipeline.steps[i])
+        else {
+            return record;
+        };
+        for spec in &step.outputs {
+            if let Some(a) = record.artifacts.get_mut(&spec.name) {
+                let paths = self.layout.paths(&spec.publish, &step.name, &spec.name);
+                for (file, path) in a.files.iter_mut().zip(paths) {
+                    file.path = path;
+                }
+            }
+        }
+        record
+    }
+
+    /// The key material of `step`'s last run: the cache's, else the committed one.
+    fn last_run(&self, cache: Option<&Cache>, step: &str) -> Option<KeyMaterial> {
+        cache
+            .and_then(|c| c.last_run(step))
+            .or_else(|| self.committed.last_run(step).cloned())
     }
 
     /// Runs every stale step (or the `only` selection), materializes every
     /// artifact and writes the manifest.
     pub fn run(&self, options: &RunOptions, reporter: &dyn Reporter) -> anyhow::Result<RunSummary> {
         let n = self.pipeline.steps.len();
-        let selected: BTreeSet<usize> = if options.only.is_empty() {
-            (0..n).collect()
-        } else {
-            dag::upstream_closure(&self.deps, &self.indices(&options.only)?)
-        };
+        let selected = self.selection(options)?;
         let forced: BTreeSet<usize> = if options.force_all {
             (0..n).collect()
         } else {
@@ -174,6 +244,9 @@ impl<'p> Engine<'p> {
         let cache = Cache::open(&self.cache_dir)?;
         let _lock = cache.lock()?;
         cache.clear_tmp()?;
+        if options.verify {
+            cache.verify_everything();
+        }
         let session = Session {
             files: &self.read_files(&selected)?,
             cache: &cache,
@@ -190,14 +263,15 @@ impl<'p> Engine<'p> {
         let mut records = schedule.records;
         // Unselected steps keep whatever fresh records they have.
         if schedule.selected.len() < n {
-            self.add_fresh_records(&mut records, &cache)?;
+            self.add_fresh_records(&mut records)?;
         }
-        let complete = options.only.is_empty()
+        let complete = schedule.selected.len() == n
             && schedule
                 .outcomes
                 .values()
                 .all(|o| matches!(o, Outcome::Cached | Outcome::Ran { .. }));
         let manifest = manifest::write(self.pipeline, &cache, &records, complete)?;
+        cache.save_stats()?;
         let outcomes = self
             .pipeline
             .order
@@ -212,19 +286,34 @@ impl<'p> Engine<'p> {
         Ok(RunSummary { outcomes, manifest })
     }
 
-    /// Runs the selected steps as they become ready, up to `jobs` at a time, each
-    /// in its own worker thread; cached steps are materialized instead.
+    /// The steps a run considers: all of them, or the `only` steps and what they
+    /// need, or the `downstream` steps, their dependents and what those need.
+    fn selection(&self, options: &RunOptions) -> anyhow::Result<BTreeSet<usize>> {
+        let mut roots = self.indices(&options.only)?;
+        if !options.downstream.is_empty() {
+            let below = dag::downstream_closure(&self.deps, &self.indices(&options.downstream)?);
+            roots.extend(below);
+        }
+        Ok(if roots.is_empty() {
+            (0..self.pipeline.steps.len()).collect()
+        } else {
+            dag::upstream_closure(&self.deps, &roots)
+        })
+    }
+
+    /// Runs the selected steps as they become ready, up to `jobs` at a time, as
+    /// tasks of the rayon pool; cached steps are materialized instead.
     fn run_scheduled(
         &self,
         schedule: &mut Schedule,
         jobs: usize,
         session: &Session,
     ) -> anyhow::Result<()> {
-        let (tx, rx) = mpsc::channel::<(usize, Result<StepRecord, String>, f64)>();
-        std::thread::scope(|scope| -> anyhow::Result<()> {
+        let (tx, rx) = mpsc::channel::<(usize, Result<StepRecord, String>, StepCost)>();
+        rayon::in_place_scope(|scope| -> anyhow::Result<()> {
             let mut running = 0usize;
             loop {
-                // Launch ready steps in pipeline order, up to `jobs` at once.
+                // Launch ready steps, longest critical path first, up to `jobs` at once.
                 while running < jobs {
                     let Some(i) = schedule.next_ready() else {
                         break;
@@ -238,19 +327,27 @@ impl<'p> Engine<'p> {
                         .collect();
                     let tx = tx.clone();
                     running += 1;
-                    scope.spawn(move || {
-                        let t0 = Instant::now();
-                        let result = self.execute(i, material, &upstream, session);
-                        let _ = tx.send((i, result, t0.elapsed().as_secs_f64()));
+                    scope.spawn(move |_| {
+                        let (wall, cpu) = (Instant::now(), thread_cpu_seconds());
+                        let mut result = self.execute(i, material, &upstream, session);
+                        let cost =
+                            StepCost::new(wall.elapsed().as_secs_f64(), thread_cpu_seconds() - cpu);
+                        if let Ok(record) = &mut result {
+                            record.cost = Some(cost.clone());
+                            if let Err(e) = session.cache.put_record(record) {
+                                result = Err(cache_write_error(session.cache, e));
+                            }
+                        }
+                        let _ = tx.send((i, result, cost));
                     });
                 }
                 if running == 0 {
                     break;
                 }
-                let (i, result, seconds) = rx.recv().expect("a worker reports");
+                let (i, result, cost) = rx.recv().expect("a worker reports");
                 running -= 1;
                 match result {
-                    Ok(record) => schedule.done(i, record, Outcome::Ran { seconds }, session),
+                    Ok(record) => schedule.done(i, record, Outcome::Ran { cost }, session),
                     Err(message) => schedule.failed(i, message, session),
                 }
             }
@@ -274,7 +371,7 @@ impl<'p> Engine<'p> {
         let key = material.key();
         let forced = schedule.forced.contains(&i);
         if !forced {
-            if let Ok(record) = valid_record(session.cache, &key) {
+            if let Some(record) = self.fresh_record(Some(session.cache), &key, true) {
                 self.materialize(session.cache, &record)?;
                 session.cache.put_last_run(&record.material)?;
                 schedule.done(i, record, Outcome::Cached, session);
@@ -284,22 +381,19 @@ impl<'p> Engine<'p> {
         let why = if forced {
             "forced".to_owned()
         } else {
-            explain(&material, Some(session.cache), &key).join("; ")
+            self.explain(&material, Some(session.cache), &key)
+                .join("; ")
         };
         session.reporter.started(&step.name, &why);
         Ok(Some(material))
     }
 
     /// Fills in the records of the steps that are fresh but have none yet.
-    fn add_fresh_records(
-        &self,
-        records: &mut [Option<StepRecord>],
-        cache: &Cache,
-    ) -> anyhow::Result<()> {
-        for (name, freshness) in self.status(&[], false)?.steps {
-            let i = self.pipeline.index_of(&name).expect("status names steps");
-            if let (None, Freshness::Fresh { key }) = (&records[i], freshness) {
-                records[i] = cache.record(&key);
+    fn add_fresh_records(&self, records: &mut [Option<StepRecord>]) -> anyhow::Result<()> {
+        let (_, fresh) = self.status_records(&[], false)?;
+        for (record, fresh) in records.iter_mut().zip(fresh) {
+            if record.is_none() {
+                *record = fresh;
             }
         }
         Ok(())
@@ -389,7 +483,7 @@ impl<'p> Engine<'p> {
             .iter()
             .map(|u| format!("upstream `{u}` is stale"))
             .collect();
-        let Some(last) = cache.and_then(|c| c.last_run(&step.name)) else {
+        let Some(last) = self.last_run(cache, &step.name) else {
             reasons.insert(0, "never run".into());
             return reasons;
         };
@@ -454,6 +548,7 @@ impl<'p> Engine<'p> {
                     git_revision: git_revision(&self.pipeline.root),
                 })
                 .clone(),
+            cost: None,
             artifacts: self.store_artifacts(step, &outputs, cache)?,
         };
         cache.put_record(&record).map_err(io)?;
@@ -552,7 +647,7 @@ impl<'p> Engine<'p> {
         let files: Vec<_> = record.artifacts.values().flat_map(|a| &a.files).collect();
         files.par_iter().try_for_each(|file| {
             let dest = self.pipeline.root.join(&file.path);
-            if published_matches(&dest, &file.content) {
+            if cache.file_matches(&dest, &file.content) {
                 return Ok(());
             }
             let bytes = cache.get(&file.content)?;
@@ -591,6 +686,8 @@ struct Schedule<'s> {
     ready: BTreeSet<usize>,
     /// Position of each step in the pipeline's execution order.
     position: HashMap<usize, usize>,
+    /// Per step, its critical path in seconds (last-run costs).
+    priority: Vec<f64>,
 }
 
 impl<'s> Schedule<'s> {
@@ -609,6 +706,13 @@ impl<'s> Schedule<'s> {
             .enumerate()
             .map(|(p, &i)| (i, p))
             .collect();
+        let costs: Vec<f64> = engine
+            .pipeline
+            .steps
+            .iter()
+            .map(|s| engine.committed.cost(&s.name).unwrap_or(UNKNOWN_COST_S))
+            .collect();
+        let priority = dag::critical_path(engine.deps.as_slice(), &engine.pipeline.order, &costs);
         Self {
             steps: &engine.pipeline.steps,
             deps: &engine.deps,
@@ -619,12 +723,18 @@ impl<'s> Schedule<'s> {
             waiting,
             ready,
             position,
+            priority,
         }
     }
 
-    /// The first ready step in pipeline order, taken off the ready list.
+    /// The ready step with the longest critical path (the earliest in pipeline
+    /// order among equals), taken off the ready list.
     fn next_ready(&mut self) -> Option<usize> {
-        let &i = self.ready.iter().min_by_key(|&&i| self.position[&i])?;
+        let &i = self.ready.iter().min_by(|&&a, &&b| {
+            self.priority[b]
+                .total_cmp(&self.priority[a])
+                .then(self.position[&a].cmp(&self.position[&b]))
+        })?;
         self.ready.remove(&i);
         Some(i)
     }
@@ -664,6 +774,24 @@ impl<'s> Schedule<'s> {
     }
 }
 
+/// The cost assumed for a step that has no recorded run (seconds).
+const UNKNOWN_COST_S: f64 = 1.0;
+
+/// CPU time of the calling thread, in seconds (0 where the clock is missing).
+fn thread_cpu_seconds() -> f64 {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `t` is a valid, writable timespec; the call only writes it.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    if rc == 0 {
+        t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
+    } else {
+        0.0
+    }
+}
+
 /// The key material of `step` as configured, with `inputs` as its input hashes.
 fn key_material(step: &StepInstance, inputs: BTreeMap<String, Vec<InputHash>>) -> KeyMaterial {
     KeyMaterial {
@@ -695,12 +823,6 @@ fn run_guarded(step: &StepInstance, inputs: &Inputs, ctx: &StepContext) -> Resul
         .map_err(|e| format!("{e:#}"))
 }
 
-/// Whether the file at `dest` has exactly the content of `object`.
-fn published_matches(dest: &Path, object: &ObjectRef) -> bool {
-    std::fs::metadata(dest).is_ok_and(|m| m.len() == object.size)
-        && std::fs::read(dest).is_ok_and(|b| hash_bytes(&b) == object.object)
-}
-
 /// The record for `key` if it exists and all its objects are intact.
 fn valid_record(cache: &Cache, key: &str) -> Result<StepRecord, String> {
     let record = cache
@@ -720,20 +842,29 @@ fn valid_record(cache: &Cache, key: &str) -> Result<StepRecord, String> {
     Ok(record)
 }
 
-/// Why a step with key material `material` is not fresh.
-fn explain(material: &KeyMaterial, cache: Option<&Cache>, key: &str) -> Vec<String> {
-    let Some(cache) = cache else {
-        return vec!["never run".into()];
-    };
-    if cache.record(key).is_some() {
-        if let Err(e) = valid_record(cache, key) {
-            return vec![format!("cached result unusable: {e}")];
+impl Engine<'_> {
+    /// Why a step with key material `material` is not fresh.
+    fn explain(&self, material: &KeyMaterial, cache: Option<&Cache>, key: &str) -> Vec<String> {
+        if let Some(cache) = cache.filter(|c| c.record(key).is_some()) {
+            if let Err(e) = valid_record(cache, key) {
+                return vec![format!("cached result unusable: {e}")];
+            }
         }
+        if let Some(record) = self.committed.get(key) {
+            if let Err(e) = rehydrate::objects(&self.pipeline.root, record) {
+                return vec![e];
+            }
+        }
+        explain_against(material, self.last_run(cache, &material.step).as_ref())
     }
-    match cache.last_run(&material.step) {
+}
+
+/// Why a step with key material `material` is not fresh, given its last run.
+fn explain_against(material: &KeyMaterial, last: Option<&KeyMaterial>) -> Vec<String> {
+    match last {
         None => vec!["never run".into()],
         Some(last) => {
-            let reasons = diff_material(material, &last);
+            let reasons = diff_material(material, last);
             if reasons.is_empty() {
                 vec!["cached result missing".into()]
             } else {
