@@ -102,6 +102,21 @@ fn engine(pipeline_file: &Path, repeat: usize) -> anyhow::Result<Vec<Measurement
     ])
 }
 
+/// Every step's wall-time budget (seconds, on 2 cores), in one place: the
+/// Case (1967) program of runs has the 12 s; every other step is held
+/// to [`DEFAULT_STEP_BUDGET_S`].
+const STEP_BUDGETS_S: &[(&str, f64)] = &[("case1967_runs", 12.0)];
+
+/// The budget of a step not listed in [`STEP_BUDGETS_S`].
+const DEFAULT_STEP_BUDGET_S: f64 = 2.0;
+
+fn step_budget_s(step: &str) -> f64 {
+    STEP_BUDGETS_S
+        .iter()
+        .find(|(s, _)| *s == step)
+        .map_or(DEFAULT_STEP_BUDGET_S, |(_, b)| *b)
+}
+
 /// A forced, serial run of the whole pipeline in a scratch copy of the project.
 fn steps(pipeline_file: &Path, registry: &Registry) -> anyhow::Result<Vec<Measurement>> {
     let root = pipeline_file
@@ -130,14 +145,26 @@ fn steps(pipeline_file: &Path, registry: &Registry) -> anyhow::Result<Vec<Measur
         .outcomes
         .iter()
         .filter_map(|(step, o)| match o {
-            Outcome::Ran { seconds } => {
-                Some(Measurement::info(format!("step `{step}`"), *seconds, "s"))
-            }
+            Outcome::Ran { cost } => Some(Measurement::at_most(
+                format!(
+                    "step `{step}` wall (cpu of its thread {})",
+                    mavpc_engine::human_seconds(cost.cpu_s)
+                ),
+                cost.wall_s,
+                "s",
+                step_budget_s(step),
+            )),
             _ => None,
         })
         .collect();
+    // Over budget first, then the slowest.
+    out.sort_by(|a, b| {
+        (a.verdict() != "MISSES")
+            .cmp(&(b.verdict() != "MISSES"))
+            .then(b.value.total_cmp(&a.value))
+    });
     let total: f64 = out.iter().map(|m| m.value).sum();
-    out.push(Measurement::info("all steps", total, "s"));
+    out.push(Measurement::info("all steps, one at a time", total, "s"));
     anyhow::ensure!(
         summary.failed().is_empty(),
         "steps failed: {:?}",

@@ -1,8 +1,10 @@
 //! The `mavpc` command line.
 
+mod diff;
+
 use mavpc_engine::{
-    default_reporter, Accepts, ConfigError, Engine, Freshness, Outcome, Pipeline, Publish,
-    Registry, RunOptions, Source, StepInstance, StepKind,
+    default_reporter, Accepts, ConfigError, Engine, Freshness, Outcome, Overrides, Pipeline,
+    Publish, Registry, RunOptions, Source, StepInstance, StepKind,
 };
 
 use clap::{Parser, Subcommand};
@@ -28,6 +30,8 @@ every file in results/manifest.json.
 Typical session:
   mavpc run pipeline.yaml          run what is stale (all of it, the first time)
   mavpc status pipeline.yaml       what is fresh, what would rerun and why
+  mavpc run --set pc_expand.order=7 --results experiments/order7
+                                   an exploration, published beside the paper's results
   mavpc dag pipeline.yaml          the step graph
   mavpc steps avl_scaling          a step kind's inputs, parameters and artifacts";
 
@@ -47,11 +51,17 @@ Steps run in dependency order, independent ones in parallel (up to --jobs). A st
 current is not run; its artifacts are copied to their published paths if those are missing or were edited. A \
 failing step stops only the steps that depend on it: independent work finishes, and the exit code is 1.
 
+A fresh clone is fresh: the committed results/manifest.json is the lock file, and a step whose committed files match it is rebuilt into the cache from them (each file verified by its hash) instead of rerunning.
+
+--set STEP.KEY=VALUE overrides a parameter (VALUE is YAML), checked like pipeline.yaml; the manifest records the overrides. With --results DIR the run publishes into DIR (figures in DIR/paper_figures) and leaves the committed results untouched; the cache is shared, so only what the override changes reruns.
+
 Examples:
   mavpc run pipeline.yaml
   mavpc run pipeline.yaml --only pc_expand        pc_expand and whatever stale steps it needs
-  mavpc run pipeline.yaml --force avl_scaling     recompute avl_scaling even if cached
-  mavpc run pipeline.yaml --dry-run               say what would run and why")]
+  mavpc run pipeline.yaml --downstream pc_expand  pc_expand, everything that consumes it, and what they need
+  mavpc run pipeline.yaml -f avl_scaling          recompute avl_scaling even if cached
+  mavpc run pipeline.yaml -n                      say what would run and why
+  mavpc run --set pc_expand.order=7 --set lqr.r_diagonal=[2,1,1] --results experiments/a")]
     Run {
         /// The pipeline file.
         #[arg(default_value = "pipeline.yaml")]
@@ -59,9 +69,13 @@ Examples:
         /// Run only these steps, plus the stale steps they need (nothing downstream).
         #[arg(long, num_args = 1.., value_name = "STEP")]
         only: Vec<String>,
+        /// Run these steps and everything downstream of them (plus the stale steps
+        /// those need).
+        #[arg(long, num_args = 1.., value_name = "STEP")]
+        downstream: Vec<String>,
         /// Rerun these steps even if their cache is current (dependents rerun only if
         /// the artifacts change).
-        #[arg(long, num_args = 1.., value_name = "STEP")]
+        #[arg(long, short = 'f', num_args = 1.., value_name = "STEP")]
         force: Vec<String>,
         /// Rerun every step.
         #[arg(long, conflicts_with = "force")]
@@ -70,8 +84,14 @@ Examples:
         #[arg(long, short, value_name = "N")]
         jobs: Option<usize>,
         /// Print what would run and why, without running anything.
-        #[arg(long)]
+        #[arg(long, short = 'n')]
         dry_run: bool,
+        /// Hash every cache object and published file. Without it a file whose size,
+        /// mtime, ctime and inode are those recorded when it last verified is trusted.
+        #[arg(long)]
+        verify: bool,
+        #[command(flatten)]
+        overrides: OverrideArgs,
     },
     /// Show every step as fresh or stale, and why a stale step would rerun.
     #[command(long_about = "Show every step as fresh or stale, and why.
@@ -82,6 +102,15 @@ and new value, the step version, an upstream step that is itself stale), or 'nev
     Status {
         #[arg(default_value = "pipeline.yaml")]
         pipeline: PathBuf,
+        /// Print the status as JSON: {"pipeline", "fresh", "stale", "steps": [{"name",
+        /// "fresh", "key" | "reasons"}]}.
+        #[arg(long, conflicts_with = "quiet")]
+        json: bool,
+        /// Print nothing; exit 1 if any step is stale (for scripts and CI).
+        #[arg(long, short = 'q')]
+        quiet: bool,
+        #[command(flatten)]
+        overrides: OverrideArgs,
     },
     /// Draw the step graph as a text tree, or as Graphviz with --dot.
     #[command(long_about = "Draw the step graph.
@@ -93,12 +122,64 @@ publishes. --dot prints Graphviz: mavpc dag --dot | dot -Tsvg > dag.svg")]
         #[arg(default_value = "pipeline.yaml")]
         pipeline: PathBuf,
         /// Graphviz output.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "mermaid")]
         dot: bool,
+        /// Mermaid flowchart (renders on GitHub and in most Markdown editors).
+        #[arg(long)]
+        mermaid: bool,
         /// List each step's artifacts and where they are published.
         #[arg(long)]
         artifacts: bool,
     },
+    /// What changed between two runs or revisions: parameters, table cells, model numbers.
+    #[command(long_about = "What changed between two runs or revisions.
+
+Each side is a results directory (holding manifest.json, e.g. results or experiments/a) or a git revision (its \
+committed results/). Default: A = HEAD, B = results (the working tree). Lists the changed parameters of every \
+step, and every table cell and model number whose value changed: a number is unchanged when B's value rounds \
+to A's printed text (the column's display precision for tables, the shortest representation for models) — \
+the tolerance the report uses against the publications.
+
+Examples:
+  mavpc diff                          committed results against the working tree
+  mavpc diff results experiments/a    the paper's results against an exploration
+  mavpc diff HEAD~3 HEAD --json")]
+    Diff {
+        /// Side A: a results directory or a git revision.
+        #[arg(default_value = "HEAD")]
+        a: String,
+        /// Side B: a results directory or a git revision.
+        #[arg(default_value = "results")]
+        b: String,
+        /// Print the changes as JSON: {"params", "tables", "models", "only_in"}, each a
+        /// list of {"what", "a", "b"}.
+        #[arg(long)]
+        json: bool,
+        /// Project directory (where git revisions and manifest paths are resolved).
+        #[arg(long, default_value = ".")]
+        root: PathBuf,
+    },
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell).
+    #[command(
+        long_about = "Print a shell completion script generated from this command line.
+
+  mavpc completions bash > ~/.local/share/bash-completion/completions/mavpc
+  mavpc completions zsh  > ~/.zfunc/_mavpc
+  mavpc completions fish > ~/.config/fish/completions/mavpc.fish"
+    )]
+    Completions { shell: clap_complete::Shell },
+    /// Print the man page (roff), generated from this command line: mavpc man | man -l -
+    Man,
+    /// Print the JSON Schema of pipeline.yaml (for editors; committed as pipeline.schema.json).
+    #[command(
+        long_about = "Print the JSON Schema of pipeline.yaml, generated from the registered step kinds.
+
+Every step kind with its inputs and typed parameters (defaults, units, enum variants). The project commits it \
+as pipeline.schema.json (a test keeps it current), and pipeline.yaml names it for editors with the \
+yaml-language-server comment on its first line:
+  mavpc schema > pipeline.schema.json"
+    )]
+    Schema,
     /// List the registered step kinds, or describe one (inputs, parameters, artifacts).
     Steps {
         /// A step kind to describe in full.
@@ -158,6 +239,32 @@ Prints a Markdown table with each measurement, its target and whether it meets i
     },
 }
 
+/// `--set` and `--results`, shared by `run` and `status`.
+#[derive(clap::Args)]
+struct OverrideArgs {
+    /// Override a parameter: STEP.KEY=VALUE, VALUE in YAML (`7`, `[2, 1, 1]`, `thesis`);
+    /// repeatable.
+    #[arg(long = "set", short = 'S', value_name = "STEP.KEY=VALUE")]
+    set: Vec<String>,
+    /// Publish into DIR (figures in DIR/paper_figures) instead of the pipeline's
+    /// results; the cache stays shared.
+    #[arg(long, value_name = "DIR")]
+    results: Option<PathBuf>,
+}
+
+impl OverrideArgs {
+    fn load(self, pipeline: &Path, registry: &Registry) -> Result<Pipeline, ConfigError> {
+        Pipeline::load_with(
+            pipeline,
+            registry,
+            &Overrides {
+                set: self.set,
+                results: self.results,
+            },
+        )
+    }
+}
+
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -175,45 +282,77 @@ pub fn main() -> ExitCode {
     }
 }
 
+/// `mavpc completions`, `man` and `schema`: documents generated from the
+/// command line and the registry.
+fn generated(command: &Command, registry: &Registry) -> anyhow::Result<()> {
+    use clap::CommandFactory;
+    let mut out = std::io::stdout();
+    match command {
+        Command::Completions { shell } => {
+            clap_complete::generate(*shell, &mut Cli::command(), "mavpc", &mut out);
+        }
+        Command::Man => clap_mangen::Man::new(Cli::command()).render(&mut out)?,
+        _ => {
+            let schema = mavpc_engine::schema::pipeline_schema(registry);
+            println!("{}", serde_json::to_string_pretty(&schema)?);
+        }
+    }
+    Ok(())
+}
+
 fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
     match command {
         Command::Run {
             pipeline,
             only,
+            downstream,
             force,
             force_all,
             jobs,
             dry_run,
+            verify,
+            overrides,
         } => {
-            let pipeline = Pipeline::load(&pipeline, registry)?;
+            let pipeline = overrides.load(&pipeline, registry)?;
             let options = RunOptions {
                 only,
+                downstream,
                 force,
                 force_all,
                 jobs: jobs.unwrap_or(0),
+                verify,
             };
             run(&pipeline, &options, dry_run)
         }
-        Command::Status { pipeline } => {
-            let pipeline = Pipeline::load(&pipeline, registry)?;
-            let status = Engine::new(&pipeline).status(&[], false)?;
-            print_status(&pipeline, &status, "stale");
-            Ok(ExitCode::SUCCESS)
-        }
+        Command::Status {
+            pipeline,
+            json,
+            quiet,
+            overrides,
+        } => status(&overrides.load(&pipeline, registry)?, json, quiet),
         Command::Dag {
             pipeline,
             dot,
+            mermaid,
             artifacts,
         } => {
             let pipeline = Pipeline::load(&pipeline, registry)?;
             print!(
                 "{}",
-                if dot {
-                    dag_dot(&pipeline)
-                } else {
-                    dag_tree(&pipeline, artifacts)
+                match (dot, mermaid) {
+                    (true, _) => dag_dot(&pipeline),
+                    (_, true) => dag_mermaid(&pipeline),
+                    _ => dag_tree(&pipeline, artifacts),
                 }
             );
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Diff { a, b, json, root } => {
+            print!("{}", diff::command(&root, &a, &b, json)?);
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Completions { .. } | Command::Man | Command::Schema => {
+            generated(&command, registry)?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Steps { kind } => {
@@ -246,6 +385,29 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+/// `mavpc status`: the text listing, `--json`, or (`-q`) only the exit code:
+/// 1 when any step is stale.
+fn status(pipeline: &Pipeline, json: bool, quiet: bool) -> anyhow::Result<ExitCode> {
+    let status = Engine::new(pipeline).status(&[], false)?;
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&status_json(pipeline, &status))?
+        );
+    } else if !quiet {
+        print_status(pipeline, &status, "stale");
+    }
+    let all_fresh = status
+        .steps
+        .iter()
+        .all(|(_, f)| matches!(f, Freshness::Fresh { .. }));
+    Ok(if quiet && !all_fresh {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
 }
 
 /// `mavpc run`: runs the pipeline (or says what would run) and summarizes the
@@ -283,6 +445,29 @@ fn run(pipeline: &Pipeline, options: &RunOptions, dry_run: bool) -> anyhow::Resu
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
+    })
+}
+
+/// `mavpc status --json`.
+fn status_json(pipeline: &Pipeline, status: &mavpc_engine::Status) -> serde_json::Value {
+    let steps: Vec<serde_json::Value> = status
+        .steps
+        .iter()
+        .map(|(name, f)| match f {
+            Freshness::Fresh { key } => {
+                serde_json::json!({"name": name, "fresh": true, "key": key})
+            }
+            Freshness::Stale { reasons } => {
+                serde_json::json!({"name": name, "fresh": false, "reasons": reasons})
+            }
+        })
+        .collect();
+    let fresh = steps.iter().filter(|s| s["fresh"] == true).count();
+    serde_json::json!({
+        "pipeline": pipeline.file,
+        "fresh": fresh,
+        "stale": steps.len() - fresh,
+        "steps": steps,
     })
 }
 
@@ -444,6 +629,39 @@ fn dag_dot(pipeline: &Pipeline) -> String {
         }
     }
     out.push_str("}\n");
+    out
+}
+
+/// Mermaid flowchart of `mavpc dag --mermaid`: steps as boxes (name and
+/// kind), edges from producer to consumer labelled with the artifacts carried
+/// (several artifacts on one edge are counted).
+fn dag_mermaid(pipeline: &Pipeline) -> String {
+    let mut out = String::from("flowchart LR\n");
+    for step in &pipeline.steps {
+        out.push_str(&format!(
+            "  {}[\"{}<br/><small>{}</small>\"]\n",
+            step.name, step.name, step.kind
+        ));
+    }
+    for &i in &pipeline.order {
+        let step = &pipeline.steps[i];
+        let mut carried: std::collections::BTreeMap<usize, Vec<&str>> = Default::default();
+        for source in step.inputs.iter().flat_map(|b| &b.sources) {
+            if let Source::Artifact { step: s, name } = source {
+                carried.entry(*s).or_default().push(name);
+            }
+        }
+        for (s, names) in carried {
+            let label = match names.as_slice() {
+                [one] => (*one).to_owned(),
+                many => format!("{} artifacts", many.len()),
+            };
+            out.push_str(&format!(
+                "  {} -->|{label}| {}\n",
+                pipeline.steps[s].name, step.name
+            ));
+        }
+    }
     out
 }
 
