@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=pipeline.schema.json
 # The mavpc pipeline: every figure and table of Roberts (2012) and Case (1967).
 # `mavpc steps KIND` documents each step kind's inputs, parameters and artifacts;
 # `mavpc dag` draws the graph. Paths are relative to this file.
