@@ -19,10 +19,21 @@ use mavpc_engine::{Engine, Freshness, Pipeline, RunOptions, SilentReporter};
 fn a_clone_without_the_cache_is_fresh_and_a_run_is_a_no_op() {
     let dir = std::env::temp_dir().join(format!("mavpc-clone-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    for d in ["data", "results", "paper_figures"] {
+    for d in ["data", "paper_figures"] {
         copy_dir(&repo().join(d), &dir.join(d));
     }
-    let _ = std::fs::remove_dir_all(dir.join("results/.cache"));
+    // What git checks out of results/: everything but the (ignored) cache.
+    std::fs::create_dir_all(dir.join("results")).unwrap();
+    for entry in std::fs::read_dir(repo().join("results")).unwrap().flatten() {
+        let dest = dir.join("results").join(entry.file_name());
+        if entry.file_name() == ".cache" {
+            continue;
+        } else if entry.path().is_dir() {
+            copy_dir(&entry.path(), &dest);
+        } else {
+            std::fs::copy(entry.path(), dest).unwrap();
+        }
+    }
     std::fs::copy(repo().join("pipeline.yaml"), dir.join("pipeline.yaml")).unwrap();
     let committed = published_files(&dir, &[]);
     let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::registry()).unwrap();
