@@ -5,6 +5,11 @@
 //! file, the line, the column and what was expected, before any analysis sees
 //! the data. The result is a typed [`DataFrame`] (numbers as `f64`, text as
 //! strings) in which every run is unique.
+//!
+//! Files as spreadsheets, LabVIEW and pandas export them read as they are: a
+//! UTF-8 byte-order mark, CRLF line ends, quoted cells, columns in any order,
+//! extra columns, no final newline, and a second header row of units (checked
+//! against the schema's units) are all accepted.
 
 use polars::prelude::*;
 use std::collections::BTreeMap;
@@ -103,6 +108,14 @@ pub struct IngestError {
     pub message: String,
 }
 
+/// The UTF-8 byte-order mark some tools write before the first line.
+const BYTE_ORDER_MARK: &[u8] = b"\xEF\xBB\xBF";
+
+/// `bytes` without a leading UTF-8 byte-order mark.
+pub fn without_byte_order_mark(bytes: &[u8]) -> &[u8] {
+    bytes.strip_prefix(BYTE_ORDER_MARK).unwrap_or(bytes)
+}
+
 /// Parses and validates `bytes` (the content of `file`) against `schema`.
 pub fn read_csv(file: &str, bytes: &[u8], schema: &CsvSchema) -> Result<DataFrame, IngestError> {
     let err = |line: Option<usize>, column: Option<&str>, message: String| IngestError {
@@ -111,12 +124,26 @@ pub fn read_csv(file: &str, bytes: &[u8], schema: &CsvSchema) -> Result<DataFram
         column: column.map(str::to_owned),
         message,
     };
-    let (header_line, data_lines) = line_numbers(bytes);
-    let raw = read_text_frame(bytes, schema, data_lines.len()).map_err(|e| match e {
+    let bytes = without_byte_order_mark(bytes);
+    let (header_line, mut data_lines) = line_numbers(bytes);
+    let mut raw = read_text_frame(bytes, schema, data_lines.len()).map_err(|e| match e {
         FrameError::Unreadable(message) => err(None, None, message),
         FrameError::NoRows(message) => err(header_line, None, message),
     })?;
     check_required_columns(&raw, schema).map_err(|message| err(header_line, None, message))?;
+    if is_units_row(&raw, schema) {
+        check_units_row(&raw, schema)
+            .map_err(|(column, message)| err(Some(data_lines[0]), Some(&column), message))?;
+        raw = raw.slice(1, raw.height() - 1);
+        data_lines.remove(0);
+        if raw.height() == 0 {
+            return Err(err(
+                header_line,
+                None,
+                "the file has a header and a units row but no data rows".into(),
+            ));
+        }
+    }
     let mut columns = Vec::with_capacity(schema.columns.len());
     for spec in &schema.columns {
         let cells = raw
@@ -181,6 +208,47 @@ fn read_text_frame(
         ));
     }
     Ok(raw)
+}
+
+/// The first cell of `column` (trimmed), if any.
+fn first_cell(raw: &DataFrame, column: &str) -> Option<String> {
+    let cells = raw.column(column).ok()?.str().ok()?.clone();
+    cells.get(0).map(|c| c.trim().to_owned())
+}
+
+/// Whether the first data row is a row of units (a second header row): no
+/// number column of the schema holds a number there.
+fn is_units_row(raw: &DataFrame, schema: &CsvSchema) -> bool {
+    let mut numbers = schema
+        .columns
+        .iter()
+        .filter(|c| c.ty == ColumnType::Number)
+        .peekable();
+    numbers.peek().is_some()
+        && numbers.all(|c| {
+            first_cell(raw, &c.name).is_some_and(|t| !t.is_empty() && t.parse::<f64>().is_err())
+        })
+}
+
+/// Each unit of a units row must be the schema's (or blank, `-` or `1` for a
+/// dimensionless or text column); an error names the column.
+fn check_units_row(raw: &DataFrame, schema: &CsvSchema) -> Result<(), (String, String)> {
+    for c in &schema.columns {
+        let unit = first_cell(raw, &c.name).unwrap_or_default();
+        let dimensionless = matches!(c.unit, "" | "1");
+        let blank = matches!(unit.as_str(), "" | "-" | "–" | "1");
+        let ok = unit == c.unit || (dimensionless && blank) || (c.ty == ColumnType::Text && blank);
+        if !ok {
+            let expected = if dimensionless { "none" } else { c.unit };
+            return Err((
+                c.name.clone(),
+                format!(
+                    "the units row gives `{unit}`; expected `{expected}` (convert the column, or correct the unit)"
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Every column of the schema must be in the header (extra columns are allowed).
@@ -332,7 +400,7 @@ fn check_unique_runs(
 /// The column names of the header line (after `#` comments), for choosing a
 /// schema variant before validation.
 pub fn header_columns(bytes: &[u8]) -> Vec<String> {
-    String::from_utf8_lossy(bytes)
+    String::from_utf8_lossy(without_byte_order_mark(bytes))
         .lines()
         .find(|l| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
         .map(|l| {
@@ -502,5 +570,75 @@ mod tests {
             );
             assert!(e.to_string().starts_with("data/t.csv"), "{e}");
         }
+    }
+
+    /// The frame as comparable text: every schema column in schema order.
+    fn table_text(df: &DataFrame) -> String {
+        let s = schema();
+        let mut out = String::new();
+        for c in &s.columns {
+            let cells: Vec<String> = match c.ty {
+                ColumnType::Number => numbers(df, &c.name)
+                    .iter()
+                    .map(|x| format!("{x:?}"))
+                    .collect(),
+                ColumnType::Text => texts(df, &c.name),
+            };
+            out.push_str(&format!("{}={}\n", c.name, cells.join(",")));
+        }
+        out
+    }
+
+    #[test]
+    fn export_quirks_read_to_identical_tables() {
+        let plain =
+            "# provenance\nalpha_deg,lift_N,family\n-5,1.5,sweep\n0,2.5,sweep\n5,3.5,dihedral\n";
+        let want = table_text(&read(plain).unwrap());
+        let quirks = [
+            ("byte-order mark", format!("\u{feff}{plain}")),
+            ("CRLF", plain.replace('\n', "\r\n")),
+            ("BOM and CRLF", format!("\u{feff}{}", plain.replace('\n', "\r\n"))),
+            (
+                "quoted cells",
+                "alpha_deg,lift_N,family\n\"-5\",\"1.5\",\"sweep\"\n\"0\",\"2.5\",sweep\n5,\"3.5\",\"dihedral\"\n".to_owned(),
+            ),
+            (
+                "columns in another order, extra column",
+                "family,note,lift_N,alpha_deg\nsweep,x,1.5,-5\nsweep,y,2.5,0\ndihedral,z,3.5,5\n".to_owned(),
+            ),
+            ("no final newline", plain.trim_end().to_owned()),
+            (
+                "units row",
+                "alpha_deg,lift_N,family\ndeg,N,\n-5,1.5,sweep\n0,2.5,sweep\n5,3.5,dihedral\n".to_owned(),
+            ),
+            (
+                "units row, CRLF, BOM",
+                "\u{feff}# c\r\nalpha_deg,lift_N,family\r\n\"deg\",\"N\",\"-\"\r\n-5,1.5,sweep\r\n0,2.5,sweep\r\n5,3.5,dihedral".to_owned(),
+            ),
+        ];
+        for (quirk, text) in quirks {
+            let got = read(&text).unwrap_or_else(|e| panic!("{quirk}: {e}"));
+            assert_eq!(table_text(&got), want, "{quirk}");
+        }
+        // Error lines still count the file's own lines after a BOM and a units row.
+        let e = read("\u{feff}# c\nalpha_deg,lift_N,family\ndeg,N,\n0,x,sweep\n").unwrap_err();
+        assert_eq!(
+            (e.line, e.column.as_deref()),
+            (Some(4), Some("lift_N")),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_wrong_unit_in_the_units_row_names_line_and_column() {
+        let e = read("alpha_deg,lift_N,family\nrad,N,\n0,1,sweep\n").unwrap_err();
+        assert_eq!(
+            (e.line, e.column.as_deref()),
+            (Some(2), Some("alpha_deg")),
+            "{e}"
+        );
+        assert!(e.to_string().contains("gives `rad`; expected `deg`"), "{e}");
+        let e = read("alpha_deg,lift_N,family\ndeg,N,\n").unwrap_err();
+        assert!(e.to_string().contains("units row but no data rows"), "{e}");
     }
 }

@@ -257,8 +257,7 @@ pub fn read_dynamic(file: &InputFile) -> anyhow::Result<Vec<DynamicRun>> {
 /// files written by `mavpc reconstruct-data` declare themselves reconstructed
 /// in their header comment.
 pub fn provenance_note(file: &InputFile) -> String {
-    let reconstructed = file
-        .bytes
+    let reconstructed = mavpc_ingest::without_byte_order_mark(&file.bytes)
         .split(|&b| b == b'\n')
         .take_while(|l| l.first() == Some(&b'#'))
         .any(|l| {
