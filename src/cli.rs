@@ -131,6 +131,20 @@ itself never reads data/published/."
         #[arg(long)]
         check: bool,
     },
+    /// Check tunnel data files against their schema and design, without running anything.
+    #[command(
+        long_about = "Check tunnel data files against their schema and design, without running anything.
+
+For each file: its kind (dynamic REEF or static RMIT data, from its columns), the number of runs, the \
+levels of every factor with their run counts, the rank of the full quadratic model of the dynamic \
+tests, replicates and off-design points (a value of a factor no other run uses). Schema errors name \
+file, line and column. Exit code 1 if any file cannot be used."
+    )]
+    CheckData {
+        /// The CSV files to check.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
     /// Measure the performance targets: engine overhead, step compute times, special cases.
     #[command(long_about = "Measure the performance targets.
 
@@ -237,6 +251,7 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
             seed,
             check,
         } => reconstruct_data(&root, &out, seed, check),
+        Command::CheckData { files } => check_data(&files),
         Command::Clean {
             pipeline,
             keep_cache,
@@ -246,6 +261,28 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+/// `mavpc check-data`: the summary of every file; exit code 1 if one is unusable.
+fn check_data(files: &[PathBuf]) -> anyhow::Result<ExitCode> {
+    let mut usable = true;
+    for path in files {
+        let name = path.display().to_string();
+        let checked = match std::fs::read(path) {
+            Ok(bytes) => mavpc_steps_ch4::check_data::check_file(&name, bytes),
+            Err(e) => mavpc_steps_ch4::check_data::CheckedFile {
+                lines: vec![format!("{name}: ERROR cannot read the file: {e}")],
+                usable: false,
+            },
+        };
+        usable &= checked.usable;
+        println!("{}", checked.lines.join("\n"));
+    }
+    Ok(if usable {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
 }
 
 /// `mavpc run`: runs the pipeline (or says what would run) and summarizes the

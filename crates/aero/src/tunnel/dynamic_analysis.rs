@@ -1,10 +1,11 @@
 //! Dynamic (REEF) tests, Sec 4.2: quadratic response-surface models of CL, CD and CM
 //! over (α, Λ_LE or Γ, α̇, θ̇, I), selected by backward elimination (Tables 4-13…4-16).
 
-use super::{columns, TunnelError};
+use super::{columns, design_summary, TunnelError};
 use mavpc_numerics::linsys::Matrix;
 use mavpc_numerics::regression::{
-    fit_response_surface, EliminationOptions, Factor, ResponseSurface, ResponseSurfaceFit,
+    fit_response_surface, EliminationOptions, Factor, RegressionError, ResponseSurface,
+    ResponseSurfaceFit,
 };
 use serde::{Deserialize, Serialize};
 
@@ -263,16 +264,44 @@ pub fn fit_dynamic_models(
             what: format!("the {} family", family.name()),
         });
     }
+    design_summary(&runs, family).check_supports_full_quadratic()?;
     let (surface, points) = family_design_points(&runs, family)?;
     AerodynamicCoefficient::ALL
         .iter()
         .map(|&coefficient| {
             let y: Vec<f64> = runs.iter().map(|r| r.coefficient(coefficient)).collect();
+            let fit = fit_response_surface(&surface, &points, &y, options)
+                .map_err(|e| name_deficient_term(&surface, e))?;
             Ok(DynamicModel {
                 family,
                 coefficient,
-                fit: fit_response_surface(&surface, &points, &y, options)?,
+                fit,
             })
         })
         .collect()
+}
+
+/// A rank deficiency of the full quadratic model as the term (and its
+/// factors) that the design cannot separate from the terms before it.
+fn name_deficient_term(surface: &ResponseSurface, e: RegressionError) -> TunnelError {
+    match e {
+        RegressionError::RankDeficient { column } => {
+            match surface.full_quadratic_terms().get(column) {
+                Some(term) => {
+                    let mut factors: Vec<&str> = term
+                        .factor_indices()
+                        .iter()
+                        .map(|&i| surface.factors()[i].key.as_str())
+                        .collect();
+                    factors.dedup();
+                    TunnelError::DesignRankDeficient {
+                        term: surface.term_key(term),
+                        factors: factors.join(", "),
+                    }
+                }
+                None => TunnelError::Regression(e),
+            }
+        }
+        e => TunnelError::Regression(e),
+    }
 }

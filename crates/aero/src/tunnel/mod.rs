@@ -6,6 +6,7 @@
 //! Plain data types and functions; reading and writing files is done elsewhere.
 
 pub mod columns;
+mod design;
 mod drift;
 mod dynamic_analysis;
 mod stability;
@@ -13,6 +14,7 @@ mod static_analysis;
 mod static_runs;
 mod turbulence_curves;
 
+pub use design::{design_summary, DesignSummary, FactorLevels, Level, OffDesignPoint};
 pub use drift::{drift_correct_runs, drift_corrected_loads};
 pub use dynamic_analysis::{
     family_design_points, fit_dynamic_models, AerodynamicCoefficient, DynamicFactor, DynamicFamily,
@@ -67,6 +69,22 @@ pub enum TunnelError {
     CoincidentDriftReadings { time_s: f64 },
     #[error("section conditions give no value for factor `{key}`; expected one per factor other than `{free}`")]
     MissingCondition { key: String, free: String },
+    #[error(
+        "factor `{key}` (column `{column}`) has {} level(s) ({}); the full quadratic model needs at least 3 levels \
+         of every factor to estimate its square term `{key}^2`: add runs at a third level",
+        levels.len(),
+        levels.iter().map(|l| l.to_string()).collect::<Vec<_>>().join(", ")
+    )]
+    TooFewLevels {
+        column: &'static str,
+        key: &'static str,
+        levels: Vec<f64>,
+    },
+    #[error(
+        "the design cannot support the full quadratic model: term `{term}` is numerically a combination of the \
+         terms before it, so the runs do not vary its factors ({factors}) independently; add runs that do"
+    )]
+    DesignRankDeficient { term: String, factors: String },
     #[error("model mismatch: {0}")]
     ModelMismatch(String),
     #[error("least-squares line fit failed: {0}")]

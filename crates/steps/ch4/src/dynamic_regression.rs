@@ -5,8 +5,9 @@
 
 use super::tunnel_data::{provenance_note, read_dynamic};
 use mavpc_aero::tunnel::{
-    fit_dynamic_models, turbulence_response_curves, DynamicFactor, DynamicFamily, DynamicModel,
-    DynamicRun, SectionConditions, TurbulenceGrid, TurbulenceResponseCurves,
+    design_summary, fit_dynamic_models, turbulence_response_curves, DesignSummary, DynamicFactor,
+    DynamicFamily, DynamicModel, DynamicRun, SectionConditions, TurbulenceGrid,
+    TurbulenceResponseCurves,
 };
 use mavpc_engine::{
     FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
@@ -46,7 +47,23 @@ mavpc_engine::step_params! {
         /// which the sweep model's CM at the stated Λ = 30° does not reach, so the
         /// default is automatic.
         figure_cm_axis: Vec<f64> = Vec::new(), unit "1";
+        /// Runs off the design's levels (a value of a factor that no other run
+        /// uses while its other values each have several runs, like α = 7° in
+        /// a ±10° design): `accept` fits them and names each in a warning and
+        /// in the tables' notes; `reject` (strict mode) stops with an error
+        /// naming the first.
+        off_design: OffDesignPolicy = OffDesignPolicy::Accept, unit "";
     }
+}
+
+/// What to do with runs off the design's levels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OffDesignPolicy {
+    /// Fit them, with a warning naming each.
+    Accept,
+    /// Strict mode: an error naming the first.
+    Reject,
 }
 
 /// The dynamic-test regression step.
@@ -154,6 +171,44 @@ pub struct FitSummaryRow {
     pub full_model_r_squared: f64,
 }
 
+/// The data note, with the runs off the design's levels named (file, data row,
+/// run and factor) under `accept`; under `reject` the first is an error.
+fn with_off_design_note(
+    note: String,
+    file: &str,
+    design: &DesignSummary,
+    policy: OffDesignPolicy,
+) -> anyhow::Result<String> {
+    let described: Vec<String> = design
+        .off_design
+        .iter()
+        .map(|o| {
+            format!(
+                "{file}: data row {} (run `{}`): {} = {} is used by no other run",
+                o.run + 1,
+                o.run_id,
+                o.factor.column(),
+                o.value
+            )
+        })
+        .collect();
+    match (described.first(), policy) {
+        (None, _) => Ok(note),
+        (Some(first), OffDesignPolicy::Reject) => anyhow::bail!(
+            "{first}: an off-design point, rejected by `off_design: reject` (remove the run, or set `off_design: accept`)"
+        ),
+        (Some(_), OffDesignPolicy::Accept) => {
+            for d in &described {
+                eprintln!("warning: {d}: off-design point, fitted (`off_design: reject` stops instead)");
+            }
+            Ok(format!(
+                "{note} Off-design points fitted: {}.",
+                described.join("; ")
+            ))
+        }
+    }
+}
+
 /// One turbulence grid of Table 4-12.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IntensityRow {
@@ -205,7 +260,6 @@ impl Step for DynamicRegression {
         _: &StepContext,
     ) -> anyhow::Result<Outputs> {
         let file = inputs.file("data")?;
-        let note = provenance_note(file);
         let runs = read_dynamic(file)?;
         if let Some(r) = runs.iter().find(|r| r.family != p.family) {
             anyhow::bail!(
@@ -216,6 +270,9 @@ impl Step for DynamicRegression {
                 p.family.name()
             );
         }
+        let family_runs: Vec<&DynamicRun> = runs.iter().collect();
+        let design = design_summary(&family_runs, p.family);
+        let note = with_off_design_note(provenance_note(file), &file.path, &design, p.off_design)?;
         let options = EliminationOptions {
             alpha_out: p.alpha_out,
             forced: p.forced.clone(),

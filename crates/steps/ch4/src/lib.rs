@@ -5,6 +5,7 @@
 //! assessments.
 
 mod assess;
+pub mod check_data;
 pub mod dynamic_regression;
 pub mod static_tunnel;
 pub mod tunnel_data;
