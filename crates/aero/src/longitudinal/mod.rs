@@ -7,21 +7,24 @@
 //! `crate::tunnel` fits); no knowledge of the pipeline, no I/O.
 
 mod assignment;
+mod intensity_polynomial;
 mod linearization;
 mod modes;
+mod response_derivatives;
 mod scaling;
 
 pub use assignment::min_cost_assignment;
+pub use intensity_polynomial::IntensityPolynomial;
 pub use linearization::{polynomial_derivative_at, tangent_linearization};
 pub use modes::{
     find_phugoid_split, modal_sweep, mode_shape, phugoid_discriminant, track_modes,
     unwrap_phase_deg, ModalSweep, ModeRole, ModeShape, PhugoidSplit, RelativeComponent,
     TrackedBranch,
 };
+pub use response_derivatives::{CoefficientSurface, SurfaceTerm, TunnelCoefficients};
 pub use scaling::{
-    scale_avl_model, trim_alpha_from_avl, AlphaDotCoupling, AvlScaling, CoefficientTerms,
-    ScaledEntry, ScalingConventions, SlopeUnits, TrimState, TrimVelocity, TunnelCoefficients,
-    XAlphaForm, ZAlphaForm,
+    scale_avl_model, trim_alpha_from_avl, AlphaDotCoupling, AvlScaling, ScaledEntry,
+    ScalingConventions, SlopeUnits, TrimState, TrimVelocity, XAlphaForm, ZAlphaForm,
 };
 
 /// Indices of the longitudinal states u, w, q, θ in a model's state list
@@ -59,21 +62,29 @@ pub enum LongitudinalError {
     MissingState { name: String },
     #[error("the regression has no {response} model; expected CL, CD and CM")]
     MissingResponse { response: &'static str },
+    #[error("the regression term `{term}` is not a product of the factors a, ad, td, I and L or G (powers as `^p`)")]
+    UnknownTerm { term: String },
     #[error(
-        "the {response} regression has no term `{term}`; expected the main effects 1, a, ad and I"
+        "the {response} regression keeps the term `{term}` ({coefficient:e}): it makes the pitch-rate derivative \
+         depend on I, which would scale the q column of A; the ratio rule of Eq 6-37 is defined for the u and w \
+         columns only (the q column mixes the kinematic u0 with the aerodynamic derivative, and their dimensional \
+         factors, the unpublished mass and inertia, do not cancel in a ratio). Leave it out explicitly with the \
+         avl_scaling parameter `drop_terms: [\"{term}\"]` (the run notes it in Eq 6-38), or refit without it"
     )]
-    MissingTerm {
-        response: &'static str,
-        term: String,
-    },
-    #[error(
-        "the {response} regression keeps the term `{term}` ({coefficient:e}): the ratio rule of Eq 6-37 scales only \
-         the trim coefficients with I, so I may appear only as I, I² or with the configuration factor (zero here)"
-    )]
-    UnsupportedIntensityTerm {
+    UnmappableTerm {
         response: &'static str,
         term: String,
         coefficient: f64,
+    },
+    #[error(
+        "the α̇ derivatives change so much with I that the series of 1/(M + c·L_α̇ + s·D_α̇) has not converged at \
+         degree {degree} over I ≤ {intensity_max_pct} % (ratio of successive terms {ratio}); the tunnel-theory entries \
+         are not usefully polynomial in I: check the `ad*I` terms of the regression"
+    )]
+    DivergentSeries {
+        degree: usize,
+        intensity_max_pct: f64,
+        ratio: f64,
     },
     #[error(
         "entry A({rate}, {state}): the tunnel-theory expression is {c0:e} at I = 0, so the ratio of Eq 6-37 is undefined"

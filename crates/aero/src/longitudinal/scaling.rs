@@ -6,10 +6,15 @@
 //! ```
 //!
 //! where P_ij(I) is the dissertation's own linear-model expression for entry
-//! (i, j) (Eq 6-25…6-34) evaluated with the Table 4-13 coefficients and the
-//! I-dependent trim coefficients of Eq 6-7…6-9. P_ij is exactly quadratic in I,
-//! so A1_ij = A_AVL,ij·c1/c0 and A2_ij = A_AVL,ij·c2/c0 (Sec 6.2: "the relative
-//! effect of turbulence intensity is maintained").
+//! (i, j) (Eq 6-25…6-34) evaluated with the stability derivatives of the
+//! fitted surfaces at trim, each a polynomial in I (Eq 6-7…6-9 for the trim
+//! coefficients; [`TunnelCoefficients`]). Writing P_ij = c0 + c1·I + c2·I² + …,
+//! A_k,ij = A_AVL,ij·c_k/c0 (Sec 6.2: "the relative effect of turbulence
+//! intensity is maintained"). With the Table 4-13 terms P_ij is exactly
+//! quadratic; an α·I term makes the α slopes linear in I (still quadratic
+//! entries), and an α̇·I term makes the α̇ derivatives linear in I, so G below
+//! and with it every entry is rational in I: then A(I) is the entries' Taylor
+//! series about I = 0, to the degree at which the next term is negligible.
 //!
 //! # Derivation of the entry expressions
 //!
@@ -30,9 +35,10 @@
 //!
 //! with X_α, Z_α the ∆α brackets of Eq 6-25/6-26. The constant factors (ρ, S,
 //! c_ref, m, I_y, g) cancel in the ratio, which is why the rule can be applied
-//! although the GenMAV's mass and inertia are not printed. Only CL_t, CD_t and
-//! CM_t carry I (the sweep model has no I cross terms with α, α̇ or θ̇), so only
-//! the u and w columns of rows u̇, ẇ, q̇ depend on I, as Eq 6-38 shows.
+//! although the GenMAV's mass and inertia are not printed. Only the u and w
+//! columns of rows u̇, ẇ, q̇ depend on I, as Eq 6-38 shows; a θ̇·I term, which
+//! would make the q column depend on I, cannot be mapped (it must be dropped
+//! explicitly).
 //!
 //! # Conventions
 //!
@@ -44,111 +50,11 @@
 //! any trim). Each is a [`ScalingConventions`] switch, so the physically
 //! consistent alternatives can be selected and compared.
 
+use super::intensity_polynomial::IntensityPolynomial;
+use super::response_derivatives::{CoefficientSurface, TunnelCoefficients};
 use super::{LongitudinalError, LongitudinalStates};
-use crate::tunnel::{AerodynamicCoefficient, DynamicModel};
 use mavpc_numerics::linsys::{Matrix, ParametricStateSpace, Signal, StateSpace};
 use serde::{Deserialize, Serialize};
-use std::ops::{Add, Mul, Sub};
-
-/// The Table 4-13 terms of one coefficient that the linear model uses, in the
-/// regression's natural units (α in deg, α̇ in deg/s, I in %). Terms with the
-/// configuration factor (Λ_LE or Γ) vanish because the model is derived for
-/// Λ_LE = 0 (Sec 6.1); θ̇ terms enter only the q column, which is not scaled.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct CoefficientTerms {
-    pub constant: f64,
-    pub alpha_per_deg: f64,
-    pub alpha_squared_per_deg2: f64,
-    pub alpha_dot_per_deg_s: f64,
-    /// The α–α̇ cross term, per deg per deg/s.
-    pub alpha_alpha_dot: f64,
-    pub intensity_per_pct: f64,
-    pub intensity_squared_per_pct2: f64,
-}
-
-impl CoefficientTerms {
-    /// The coefficient at α = `alpha` (regression units), I = 0, all rates 0.
-    fn at_alpha(&self, alpha: f64) -> f64 {
-        self.constant + self.alpha_per_deg * alpha + self.alpha_squared_per_deg2 * alpha * alpha
-    }
-}
-
-/// CL, CD and CM terms of the sweep-family regression (Table 4-13).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct TunnelCoefficients {
-    pub lift: CoefficientTerms,
-    pub drag: CoefficientTerms,
-    pub pitching_moment: CoefficientTerms,
-}
-
-impl TunnelCoefficients {
-    /// The terms of the fitted CL, CD and CM models (natural units). A retained
-    /// I cross term with α, α̇ or θ̇ is an error: the ratio rule scales only the
-    /// trim coefficients (a θ̇–I term, as in the dihedral model's CM, would make
-    /// A(q̇, q) depend on I, which Eq 6-38 does not provide for).
-    pub fn from_models(models: &[DynamicModel]) -> Result<Self, LongitudinalError> {
-        let find = |c: AerodynamicCoefficient| -> Result<CoefficientTerms, LongitudinalError> {
-            let m = models.iter().find(|m| m.coefficient == c).ok_or(
-                LongitudinalError::MissingResponse {
-                    response: c.symbol(),
-                },
-            )?;
-            terms_of(m)
-        };
-        Ok(Self {
-            lift: find(AerodynamicCoefficient::Lift)?,
-            drag: find(AerodynamicCoefficient::Drag)?,
-            pitching_moment: find(AerodynamicCoefficient::PitchingMoment)?,
-        })
-    }
-
-    /// CL, CD, CM at α = `alpha_rad`, I = 0 and zero rates; `units` says how the
-    /// angle enters the per-degree polynomials.
-    pub fn trim_at(&self, alpha_rad: f64, units: SlopeUnits) -> [f64; 3] {
-        let a = units.regression_alpha(alpha_rad);
-        [
-            self.lift.at_alpha(a),
-            self.drag.at_alpha(a),
-            self.pitching_moment.at_alpha(a),
-        ]
-    }
-}
-
-fn terms_of(m: &DynamicModel) -> Result<CoefficientTerms, LongitudinalError> {
-    let response = m.coefficient.symbol();
-    let configuration = m.family.configuration_factor().key();
-    let required = |key: &str| {
-        m.fit
-            .natural_coefficient(key)
-            .ok_or_else(|| LongitudinalError::MissingTerm {
-                response,
-                term: key.to_owned(),
-            })
-    };
-    let optional = |key: &str| m.fit.natural_coefficient(key).unwrap_or(0.0);
-    for e in &m.fit.natural {
-        let factors: Vec<&str> = e.term.split('*').collect();
-        let has_intensity = factors.iter().any(|f| *f == "I" || f.starts_with("I^"));
-        let with_configuration = factors.contains(&configuration);
-        let pure_intensity = e.term == "I" || e.term == "I^2";
-        if has_intensity && !pure_intensity && !with_configuration && e.statistics.estimate != 0.0 {
-            return Err(LongitudinalError::UnsupportedIntensityTerm {
-                response,
-                term: e.term.clone(),
-                coefficient: e.statistics.estimate,
-            });
-        }
-    }
-    Ok(CoefficientTerms {
-        constant: required("1")?,
-        alpha_per_deg: required("a")?,
-        alpha_squared_per_deg2: optional("a^2"),
-        alpha_dot_per_deg_s: required("ad")?,
-        alpha_alpha_dot: optional("a*ad"),
-        intensity_per_pct: required("I")?,
-        intensity_squared_per_pct2: optional("I^2"),
-    })
-}
 
 /// How the natural-unit slopes of Table 4-13 enter the radian-based equations.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -175,7 +81,7 @@ impl SlopeUnits {
     }
 
     /// The number an angle in radians becomes in the regression polynomials.
-    fn regression_alpha(self, alpha_rad: f64) -> f64 {
+    pub fn regression_alpha(self, alpha_rad: f64) -> f64 {
         match self {
             SlopeUnits::NaturalAsIs => alpha_rad,
             SlopeUnits::PerRadian => alpha_rad.to_degrees(),
@@ -311,62 +217,33 @@ pub struct ScaledEntry {
     pub state: String,
     /// A_AVL entry (Eq 6-36) = the constant of Eq 6-38.
     pub avl_value: f64,
-    /// Coefficients c0, c1, c2 of the normalized expression P_ij(I).
-    pub expression: [f64; 3],
-    /// r1 = c1/c0 (per %) and r2 = c2/c0 (per %²).
-    pub relative_linear_per_pct: f64,
-    pub relative_quadratic_per_pct2: f64,
-    /// A1_ij = A_AVL,ij·r1 and A2_ij = A_AVL,ij·r2.
-    pub linear_coefficient: f64,
-    pub quadratic_coefficient: f64,
+    /// Coefficients c0, c1, c2, … of the normalized expression P_ij(I).
+    pub expression: Vec<f64>,
+    /// r_k = c_k/c0 (per %^k) for k = 1, 2, ….
+    pub relative_per_pct: Vec<f64>,
+    /// A_k,ij = A_AVL,ij·r_k for k = 1, 2, ….
+    pub coefficients: Vec<f64>,
 }
 
 /// Eq 6-38 and how each parametric entry was obtained.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AvlScaling {
-    /// A(I) = A0 + A1·I + A2·I² (I in %, reference 0), B(I) = B_AVL.
+    /// A(I) = A0 + A1·I + A2·I² + … (I in %, reference 0), B(I) = B_AVL.
     pub model: ParametricStateSpace,
     pub entries: Vec<ScaledEntry>,
+    /// When the α̇ derivatives depend on I the entries are rational in I
+    /// (they sit in G): the degree of the Taylor series used, else `None`.
+    pub series_degree: Option<usize>,
 }
 
-/// A polynomial c0 + c1·I + c2·I² (every expression of the scaling is one).
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Quadratic([f64; 3]);
-
-impl Quadratic {
-    fn constant(c: f64) -> Self {
-        Self([c, 0.0, 0.0])
-    }
-}
-
-impl Add for Quadratic {
-    type Output = Self;
-    fn add(self, o: Self) -> Self {
-        Self([self.0[0] + o.0[0], self.0[1] + o.0[1], self.0[2] + o.0[2]])
-    }
-}
-
-impl Sub for Quadratic {
-    type Output = Self;
-    fn sub(self, o: Self) -> Self {
-        self + o * -1.0
-    }
-}
-
-impl Mul<f64> for Quadratic {
-    type Output = Self;
-    fn mul(self, k: f64) -> Self {
-        Self(self.0.map(|c| c * k))
-    }
-}
-
-/// The trim coefficient of Eq 6-7…6-9 as a polynomial in I.
-fn trim_polynomial(at_zero: f64, terms: &CoefficientTerms) -> Quadratic {
-    Quadratic([
-        at_zero,
-        terms.intensity_per_pct,
-        terms.intensity_squared_per_pct2,
-    ])
+/// The trim coefficient of Eq 6-7…6-9 as a polynomial in I: the surface at
+/// the derivative angle of attack with its I = 0 value replaced by `at_zero`.
+fn trim_polynomial(at_zero: f64, surface: &CoefficientSurface, alpha: f64) -> IntensityPolynomial {
+    let mut c = surface.value(alpha).padded(3);
+    let mut coefficients = c.coefficients().to_vec();
+    coefficients[0] = at_zero;
+    c = IntensityPolynomial::from_coefficients(coefficients);
+    c
 }
 
 /// Eq 6-38 from the AVL model (Eq 6-36), the regression (Table 4-13) and a
@@ -379,22 +256,30 @@ pub fn scale_avl_model(
 ) -> Result<AvlScaling, LongitudinalError> {
     let ix = LongitudinalStates::of(&avl.states)?;
     check_trim_is_finite(trim)?;
-    let p = EntryExpressions::new(tunnel, trim, conventions);
+    let p = EntryExpressions::new(tunnel, trim, conventions)?;
     let n = avl.n_states();
-    let mut a1 = Matrix::zeros(n, n);
-    let mut a2 = Matrix::zeros(n, n);
-    let mut entries = Vec::with_capacity(6);
-    for (row, col, p) in [
-        (ix.u, ix.u, p.p11),
-        (ix.u, ix.w, p.p12),
-        (ix.w, ix.u, p.p21),
-        (ix.w, ix.w, p.c22),
-        (ix.q, ix.u, p.p31),
-        (ix.q, ix.w, p.p32),
-    ] {
-        let entry = scaled_entry(avl, row, col, p)?;
-        a1[(row, col)] = entry.linear_coefficient;
-        a2[(row, col)] = entry.quadratic_coefficient;
+    let pairs = [
+        (ix.u, ix.u, &p.p11),
+        (ix.u, ix.w, &p.p12),
+        (ix.w, ix.u, &p.p21),
+        (ix.w, ix.w, &p.c22),
+        (ix.q, ix.u, &p.p31),
+        (ix.q, ix.w, &p.p32),
+    ];
+    let len = pairs
+        .iter()
+        .map(|(_, _, e)| e.coefficients().len())
+        .max()
+        .unwrap_or(3)
+        .max(3);
+    let mut a = vec![avl.a.clone()];
+    a.extend((1..len).map(|_| Matrix::zeros(n, n)));
+    let mut entries = Vec::with_capacity(pairs.len());
+    for (row, col, expression) in pairs {
+        let entry = scaled_entry(avl, row, col, expression.clone().padded(len))?;
+        for (k, c) in entry.coefficients.iter().enumerate() {
+            a[k + 1][(row, col)] = *c;
+        }
         entries.push(entry);
     }
     Ok(AvlScaling {
@@ -403,10 +288,11 @@ pub fn scale_avl_model(
             inputs: avl.inputs.clone(),
             parameter: Signal::new("turbulence_intensity", "%"),
             parameter_reference: 0.0,
-            a: vec![avl.a.clone(), a1, a2],
+            a,
             b: vec![avl.b.clone()],
         },
         entries,
+        series_degree: p.series_degree,
     })
 }
 
@@ -436,87 +322,153 @@ fn check_trim_is_finite(trim: &TrimState) -> Result<(), LongitudinalError> {
 
 /// The entry expressions P_ij(I) of the u and w columns (module documentation).
 struct EntryExpressions {
-    p11: Quadratic,
-    p12: Quadratic,
-    p21: Quadratic,
-    c22: Quadratic,
-    p31: Quadratic,
-    p32: Quadratic,
+    p11: IntensityPolynomial,
+    p12: IntensityPolynomial,
+    p21: IntensityPolynomial,
+    c22: IntensityPolynomial,
+    p31: IntensityPolynomial,
+    p32: IntensityPolynomial,
+    series_degree: Option<usize>,
 }
 
-impl EntryExpressions {
-    /// P11…P32 from the Table 4-13 terms at the trim state, with the chosen
-    /// conventions.
+/// The stability derivatives at trim (Eq 6-25…6-34), each a polynomial in I:
+/// partial derivatives of the fitted surfaces at the trim point.
+struct TrimDerivatives {
+    cl_t: IntensityPolynomial,
+    cd_t: IntensityPolynomial,
+    cm_t: IntensityPolynomial,
+    /// CL_α, CD_α (without the α² term), CM_α, per the slope units.
+    cl_alpha: IntensityPolynomial,
+    cd_alpha: IntensityPolynomial,
+    cm_alpha: IntensityPolynomial,
+    /// CD_α²·α at the derivative angle of attack.
+    cd_alpha2_a: f64,
+    /// L_α̇, D_α̇, M_α̇ with the coupling signs.
+    l_ad: IntensityPolynomial,
+    d_ad: IntensityPolynomial,
+    m_ad: IntensityPolynomial,
+}
+
+impl TrimDerivatives {
     fn new(
         tunnel: &TunnelCoefficients,
         trim: &TrimState,
         conventions: &ScalingConventions,
     ) -> Self {
+        let units = conventions.slope_units;
+        let k = units.slope_factor();
+        let a = units.regression_alpha(trim.derivative_alpha_rad);
+        let (cl, cd, cm) = (&tunnel.lift, &tunnel.drag, &tunnel.pitching_moment);
+        let [sl, sd, sm] = conventions.alpha_dot_coupling.signs();
+        // α̇ derivatives at trim, Eq 6-32…6-34 brackets [C_α̇ + C_α–α̇·α0].
+        let alpha_dot =
+            |s: &CoefficientSurface, sign: f64| s.alpha_dot_derivative(a).map(|c| sign * (c * k));
+        Self {
+            cl_t: trim_polynomial(trim.lift_coefficient, cl, a),
+            cd_t: trim_polynomial(trim.drag_coefficient, cd, a),
+            cm_t: trim_polynomial(trim.pitching_moment_coefficient, cm, a),
+            cl_alpha: cl.alpha_derivative(a).map(|c| c * k),
+            cd_alpha: cd.alpha_derivative_without_square(a).map(|c| c * k),
+            cm_alpha: cm.alpha_derivative(a).map(|c| c * k),
+            cd_alpha2_a: cd.alpha_squared() * a * k,
+            l_ad: alpha_dot(cl, sl),
+            d_ad: alpha_dot(cd, sd),
+            m_ad: alpha_dot(cm, sm),
+        }
+    }
+}
+
+/// G = 1/(M + c·L_α̇ + s·D_α̇) as a polynomial in I: exact when the α̇
+/// derivatives do not depend on I, else its Taylor series about I = 0 to the
+/// degree at which the next term is below 1e-13 of G over the design's
+/// intensities (with that degree).
+fn g_series(
+    denominator: IntensityPolynomial,
+    intensity_max_pct: f64,
+) -> Result<(IntensityPolynomial, Option<usize>), LongitudinalError> {
+    const MAX_DEGREE: usize = 24;
+    if denominator.is_constant() {
+        let g = 1.0 / denominator.coefficient(0);
+        return Ok((IntensityPolynomial::constant(g), None));
+    }
+    let series = denominator.reciprocal_series(MAX_DEGREE + 1);
+    let g0 = series.coefficient(0).abs();
+    let term = |k: usize| (series.coefficient(k) * intensity_max_pct.powi(k as i32)).abs();
+    match (2..=MAX_DEGREE).find(|&n| term(n + 1) <= 1e-13 * g0) {
+        Some(n) => Ok((series.truncated(n), Some(n))),
+        None => Err(LongitudinalError::DivergentSeries {
+            degree: MAX_DEGREE,
+            intensity_max_pct,
+            ratio: term(MAX_DEGREE + 1) / term(MAX_DEGREE).max(f64::MIN_POSITIVE),
+        }),
+    }
+}
+
+impl EntryExpressions {
+    /// P11…P32 from the Table 4-13 surfaces at the trim state, with the
+    /// chosen conventions.
+    fn new(
+        tunnel: &TunnelCoefficients,
+        trim: &TrimState,
+        conventions: &ScalingConventions,
+    ) -> Result<Self, LongitudinalError> {
         let (c, s) = (trim.alpha_rad.cos(), trim.alpha_rad.sin());
         let (kappa_u, kappa_w) = match conventions.trim_velocity {
             TrimVelocity::BodyComponents => (c, s),
             TrimVelocity::FlightSpeedU0 => (1.0, s),
         };
-        let units = conventions.slope_units;
-        let k = units.slope_factor();
-        let a = units.regression_alpha(trim.derivative_alpha_rad);
-        let (cl, cd, cm) = (&tunnel.lift, &tunnel.drag, &tunnel.pitching_moment);
+        let d = TrimDerivatives::new(tunnel, trim, conventions);
+        let constant = IntensityPolynomial::constant;
 
-        let cl_t = trim_polynomial(trim.lift_coefficient, cl);
-        let cd_t = trim_polynomial(trim.drag_coefficient, cd);
-        let cm_t = trim_polynomial(trim.pitching_moment_coefficient, cm);
-        let one = Quadratic::constant(1.0);
-
-        // α slopes and the CD_α²·α term (per rad after the unit factor).
-        let (cl_alpha, cd_alpha, cm_alpha) = (
-            cl.alpha_per_deg * k,
-            cd.alpha_per_deg * k,
-            cm.alpha_per_deg * k,
-        );
-        let cd_alpha2_a = cd.alpha_squared_per_deg2 * a * k;
-        // α̇ derivatives at trim, Eq 6-32…6-34 brackets [C_α̇ + C_α–α̇·α0].
-        let [sl, sd, sm] = conventions.alpha_dot_coupling.signs();
-        let alpha_dot = |t: &CoefficientTerms| (t.alpha_dot_per_deg_s + t.alpha_alpha_dot * a) * k;
-        let (l_ad, d_ad, m_ad) = (sl * alpha_dot(cl), sd * alpha_dot(cd), sm * alpha_dot(cm));
-
-        let g = 1.0 / (trim.mass_time_s + c * l_ad + s * d_ad);
-        let k_coupling = (s * l_ad - c * d_ad) * g;
-        let x_trim = cl_t * s - cd_t * c;
-        let p21 = cl_t * c + cd_t * s;
+        let denominator = constant(trim.mass_time_s) + d.l_ad.clone() * c + d.d_ad.clone() * s;
+        let (g, series_degree) = g_series(denominator, tunnel.intensity_max_pct)?;
+        let k_coupling = (d.l_ad.clone() * s - d.d_ad.clone() * c).times(&g);
+        let m_ad_g = d.m_ad.times(&g);
+        let x_trim = d.cl_t.clone() * s - d.cd_t.clone() * c;
+        let p21 = d.cl_t.clone() * c + d.cd_t.clone() * s;
         let x_cd_alpha2 = match conventions.x_alpha_form {
             XAlphaForm::Thesis => 1.0,
             XAlphaForm::Corrected => 2.0,
         };
-        let x_alpha =
-            (one * cl_alpha + cd_t) * s + (cl_t - one * (cd_alpha + x_cd_alpha2 * cd_alpha2_a)) * c;
+        let x_alpha = (d.cl_alpha.clone() + d.cd_t.clone()) * s
+            + (d.cl_t.clone() - (d.cd_alpha.clone() + constant(x_cd_alpha2 * d.cd_alpha2_a))) * c;
         let z_alpha_c = match conventions.z_alpha_form {
-            ZAlphaForm::Thesis => (cd_t - one * cl_alpha) * c,
-            ZAlphaForm::Corrected => (one * cl_alpha + cd_t) * -c,
+            ZAlphaForm::Thesis => (d.cd_t.clone() - d.cl_alpha.clone()) * c,
+            ZAlphaForm::Corrected => (d.cl_alpha.clone() + d.cd_t.clone()) * -c,
         };
-        let z_alpha = z_alpha_c + (cl_t - one * (cd_alpha + 2.0 * cd_alpha2_a)) * s;
+        let z_alpha =
+            z_alpha_c + (d.cl_t.clone() - (d.cd_alpha.clone() + constant(2.0 * d.cd_alpha2_a))) * s;
 
-        let c22 = z_alpha * (0.5 / kappa_u) - p21 * kappa_w;
-        Self {
-            p11: x_trim - p21 * k_coupling,
-            p12: x_trim * kappa_w + x_alpha * (0.5 / kappa_u) + c22 * k_coupling,
-            p21,
-            c22,
-            p31: cm_t - p21 * (m_ad * g),
-            p32: cm_t * kappa_w + one * (cm_alpha * 0.5 / kappa_u) + c22 * (m_ad * g),
-        }
+        let c22 = z_alpha * (0.5 / kappa_u) - p21.clone() * kappa_w;
+        let truncate = |p: IntensityPolynomial| match series_degree {
+            Some(n) => p.truncated(n),
+            None => p,
+        };
+        Ok(Self {
+            p11: truncate(x_trim.clone() - p21.times(&k_coupling)),
+            p12: truncate(x_trim * kappa_w + x_alpha * (0.5 / kappa_u) + c22.times(&k_coupling)),
+            p31: truncate(d.cm_t.clone() - p21.times(&m_ad_g)),
+            p32: truncate(
+                d.cm_t * kappa_w + d.cm_alpha.map(|x| x * 0.5 / kappa_u) + c22.times(&m_ad_g),
+            ),
+            p21: truncate(p21),
+            c22: truncate(c22),
+            series_degree,
+        })
     }
 }
 
-/// Entry (row, col) of Eq 6-38 from its expression p = c0 + c1·I + c2·I²:
-/// A1 = A_AVL·c1/c0, A2 = A_AVL·c2/c0 (c0 must not vanish).
+/// Entry (row, col) of Eq 6-38 from its expression p = c0 + c1·I + c2·I² + …:
+/// A_k = A_AVL·c_k/c0 (c0 must not vanish).
 fn scaled_entry(
     avl: &StateSpace,
     row: usize,
     col: usize,
-    p: Quadratic,
+    p: IntensityPolynomial,
 ) -> Result<ScaledEntry, LongitudinalError> {
-    let [c0, c1, c2] = p.0;
-    let scale = p.0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let expression = p.coefficients().to_vec();
+    let c0 = expression[0];
+    let scale = expression.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if !c0.is_finite() || c0.abs() <= 1e-12 * scale {
         return Err(LongitudinalError::DegenerateEntry {
             rate: avl.states[row].name.clone(),
@@ -525,16 +477,14 @@ fn scaled_entry(
         });
     }
     let avl_value = avl.a[(row, col)];
-    let (r1, r2) = (c1 / c0, c2 / c0);
+    let relative: Vec<f64> = expression[1..].iter().map(|ck| ck / c0).collect();
     Ok(ScaledEntry {
         rate_of: avl.states[row].name.clone(),
         state: avl.states[col].name.clone(),
         avl_value,
-        expression: [c0, c1, c2],
-        relative_linear_per_pct: r1,
-        relative_quadratic_per_pct2: r2,
-        linear_coefficient: avl_value * r1,
-        quadratic_coefficient: avl_value * r2,
+        coefficients: relative.iter().map(|r| avl_value * r).collect(),
+        relative_per_pct: relative,
+        expression,
     })
 }
 
@@ -544,19 +494,24 @@ pub(super) mod tests {
 
     /// Table 4-13 as printed (OCR dots restored), the terms the scaling uses.
     pub(crate) fn printed_table_4_13() -> TunnelCoefficients {
-        let terms = |constant, alpha, a2, ad, a_ad, i, i2| CoefficientTerms {
-            constant,
-            alpha_per_deg: alpha,
-            alpha_squared_per_deg2: a2,
-            alpha_dot_per_deg_s: ad,
-            alpha_alpha_dot: a_ad,
-            intensity_per_pct: i,
-            intensity_squared_per_pct2: i2,
+        let terms = |constant, alpha, a2, ad, a_ad, i, i2| {
+            CoefficientSurface::from_terms([
+                ("1", constant),
+                ("a", alpha),
+                ("ad", ad),
+                ("I", i),
+                ("a*ad", a_ad),
+                ("a^2", a2),
+                ("I^2", i2),
+            ])
+            .unwrap()
         };
         TunnelCoefficients {
             lift: terms(0.660, 0.0723, 0.0, -0.0204, -5.85e-5, 0.145, -0.0326),
             drag: terms(0.0207, 0.00486, 1.16e-3, 6.93e-5, -2.24e-4, -4.24e-4, 0.0),
             pitching_moment: terms(-0.223, -0.0435, 0.0, 0.0124, 4.42e-4, 0.0105, 0.0),
+            intensity_max_pct: 3.85,
+            dropped: Vec::new(),
         }
     }
 
@@ -653,8 +608,8 @@ pub(super) mod tests {
                 e.expression[0],
                 e.expression[1],
                 e.expression[2],
-                e.linear_coefficient,
-                e.quadratic_coefficient,
+                e.coefficients[0],
+                e.coefficients[1],
             ];
             for (g, w) in got.iter().zip(want) {
                 assert!(
@@ -697,12 +652,7 @@ pub(super) mod tests {
             .entries
             .iter()
             .zip(printed)
-            .flat_map(|(e, (p1, p2))| {
-                [
-                    rel(e.linear_coefficient, p1),
-                    rel(e.quadratic_coefficient, p2),
-                ]
-            })
+            .flat_map(|(e, (p1, p2))| [rel(e.coefficients[0], p1), rel(e.coefficients[1], p2)])
             .fold(0.0f64, f64::max);
         assert!(
             worst < 0.0013 && worst > 0.001,
@@ -721,25 +671,25 @@ pub(super) mod tests {
             alpha_dot_coupling: AlphaDotCoupling::AsPrinted,
             ..d
         });
-        assert!(rel(printed.entries[4].quadratic_coefficient, -0.000338373) < 1e-5);
-        assert!(rel(printed.entries[5].quadratic_coefficient, 0.00267823) < 1e-5);
+        assert!(rel(printed.entries[4].coefficients[1], -0.000338373) < 1e-5);
+        assert!(rel(printed.entries[5].coefficients[1], 0.00267823) < 1e-5);
         // No α̇ coupling: the row-3 I² terms vanish; A31 c1 = −0.0337924.
         let none = run(ScalingConventions {
             alpha_dot_coupling: AlphaDotCoupling::Removed,
             ..d
         });
-        assert_eq!(none.entries[4].quadratic_coefficient, 0.0);
-        assert!(rel(none.entries[4].linear_coefficient, -0.0337924) < 1e-5);
+        assert_eq!(none.entries[4].coefficients[1], 0.0);
+        assert!(rel(none.entries[4].coefficients[0], -0.0337924) < 1e-5);
         // The corrected Z bracket changes the w column (A22) but not A21.
         let corrected = run(ScalingConventions {
             z_alpha_form: ZAlphaForm::Corrected,
             ..d
         });
         assert_eq!(
-            corrected.entries[2].linear_coefficient,
-            run(d).entries[2].linear_coefficient
+            corrected.entries[2].coefficients[0],
+            run(d).entries[2].coefficients[0]
         );
-        assert!(rel(corrected.entries[3].linear_coefficient, -0.444400260) > 0.01);
+        assert!(rel(corrected.entries[3].coefficients[0], -0.444400260) > 0.01);
         // The X_α factor on CD_α²·α is irrelevant at α = 0 (notes §2.3).
         let x2 = run(ScalingConventions {
             x_alpha_form: XAlphaForm::Corrected,
@@ -755,7 +705,7 @@ pub(super) mod tests {
         let alpha = trim_alpha_from_avl(&eq_6_36(), 13.0).unwrap();
         assert!((alpha - 0.194689).abs() < 1e-6, "{alpha}");
         let tunnel = printed_table_4_13();
-        let [cl, cd, cm] = tunnel.trim_at(alpha, SlopeUnits::NaturalAsIs);
+        let [cl, cd, cm] = tunnel.trim_at(SlopeUnits::NaturalAsIs.regression_alpha(alpha));
         let trim = TrimState {
             alpha_rad: alpha,
             mass_time_s: 3.755191,
@@ -766,9 +716,9 @@ pub(super) mod tests {
         };
         let r =
             scale_avl_model(&eq_6_36(), &tunnel, &trim, &ScalingConventions::default()).unwrap();
-        assert!(rel(r.entries[0].linear_coefficient, -0.00604509) < 2e-6);
-        assert!(rel(r.entries[4].quadratic_coefficient, 0.000338880) < 2e-6);
-        assert!(rel(r.entries[5].linear_coefficient, 0.558499) < 2e-6);
+        assert!(rel(r.entries[0].coefficients[0], -0.00604509) < 2e-6);
+        assert!(rel(r.entries[4].coefficients[1], 0.000338880) < 2e-6);
+        assert!(rel(r.entries[5].coefficients[0], 0.558499) < 2e-6);
     }
 
     #[test]
@@ -776,7 +726,7 @@ pub(super) mod tests {
         let tunnel = printed_table_4_13();
         let alpha = 0.2_f64;
         // Per radian the angle enters the per-degree polynomials in degrees.
-        let [cl, cd, _] = tunnel.trim_at(alpha, SlopeUnits::PerRadian);
+        let [cl, cd, _] = tunnel.trim_at(SlopeUnits::PerRadian.regression_alpha(alpha));
         let deg = alpha.to_degrees();
         assert!((cl - (0.660 + 0.0723 * deg)).abs() < 1e-12);
         assert!((cd - (0.0207 + 0.00486 * deg + 1.16e-3 * deg * deg)).abs() < 1e-12);
@@ -792,6 +742,7 @@ pub(super) mod tests {
                 .unwrap()
                 .entries[3]
                 .expression
+                .clone()
         };
         let (natural, radian) = (run(SlopeUnits::NaturalAsIs), run(SlopeUnits::PerRadian));
         let t = s4();
@@ -819,5 +770,157 @@ pub(super) mod tests {
             matches!(e, LongitudinalError::DegenerateEntry { ref rate, .. } if rate == "w"),
             "{e}"
         );
+    }
+
+    /// A generating response surface: (term name, coefficient, its value at
+    /// (α, α̇, I)), so the test evaluates the surface without the crate.
+    type Truth = Vec<(&'static str, f64, fn(f64, f64, f64) -> f64)>;
+
+    fn surface_of(truth: &Truth) -> CoefficientSurface {
+        CoefficientSurface::from_terms(truth.iter().map(|(t, c, _)| (*t, *c))).unwrap()
+    }
+
+    fn evaluate(truth: &Truth, alpha: f64, alpha_dot: f64, intensity: f64) -> f64 {
+        truth
+            .iter()
+            .map(|(_, c, f)| c * f(alpha, alpha_dot, intensity))
+            .sum()
+    }
+
+    /// Eq 6-38 pointwise by the ratio rule, with every derivative a central
+    /// finite difference of the generating surfaces (default conventions).
+    fn ratio_rule_by_finite_differences(
+        truths: [&Truth; 3],
+        trim: &TrimState,
+        intensity: f64,
+    ) -> [f64; 6] {
+        // Central differences are exact for these quadratic surfaces up to rounding.
+        let h = 1e-2;
+        let a_d = trim.derivative_alpha_rad;
+        let at = |t: &Truth, a, ad, i| evaluate(t, a, ad, i);
+        let d_alpha = |t: &Truth, i| (at(t, a_d + h, 0.0, i) - at(t, a_d - h, 0.0, i)) / (2.0 * h);
+        let d_alpha_dot = |t: &Truth, i| (at(t, a_d, h, i) - at(t, a_d, -h, i)) / (2.0 * h);
+        let [cl, cd, cm] = truths;
+        let cd_a2 = (at(cd, a_d + h, 0.0, 0.0) - 2.0 * at(cd, a_d, 0.0, 0.0)
+            + at(cd, a_d - h, 0.0, 0.0))
+            / (h * h)
+            / 2.0;
+        let p = |i: f64| {
+            let (c, s) = (trim.alpha_rad.cos(), trim.alpha_rad.sin());
+            let trim_of =
+                |t: &Truth, at_zero: f64| at_zero + at(t, a_d, 0.0, i) - at(t, a_d, 0.0, 0.0);
+            let cl_t = trim_of(cl, trim.lift_coefficient);
+            let cd_t = trim_of(cd, trim.drag_coefficient);
+            let cm_t = trim_of(cm, trim.pitching_moment_coefficient);
+            let (cl_a, cm_a) = (d_alpha(cl, i), d_alpha(cm, i));
+            let cd_a = d_alpha(cd, i) - 2.0 * cd_a2 * a_d;
+            let (l_ad, d_ad, m_ad) = (d_alpha_dot(cl, i), d_alpha_dot(cd, i), -d_alpha_dot(cm, i));
+            let g = 1.0 / (trim.mass_time_s + c * l_ad + s * d_ad);
+            let k = (s * l_ad - c * d_ad) * g;
+            let x_t = s * cl_t - c * cd_t;
+            let p21 = c * cl_t + s * cd_t;
+            let x_a = s * (cl_a + cd_t) + c * (cl_t - cd_a - cd_a2 * a_d);
+            let z_a = c * (cd_t - cl_a) + s * (cl_t - cd_a - 2.0 * cd_a2 * a_d);
+            let c22 = z_a / (2.0 * c) - s * p21;
+            [
+                x_t - k * p21,
+                s * x_t + x_a / (2.0 * c) + k * c22,
+                p21,
+                c22,
+                cm_t - m_ad * g * p21,
+                s * cm_t + cm_a / (2.0 * c) + m_ad * g * c22,
+            ]
+        };
+        let (p0, pi) = (p(0.0), p(intensity));
+        let avl = eq_6_36();
+        let cells = [(0, 0), (0, 1), (1, 0), (1, 1), (2, 0), (2, 1)];
+        std::array::from_fn(|n| avl.a[cells[n]] * pi[n] / p0[n])
+    }
+
+    fn table_4_13_truth() -> [Truth; 3] {
+        let one: fn(f64, f64, f64) -> f64 = |_, _, _| 1.0;
+        let a: fn(f64, f64, f64) -> f64 = |a, _, _| a;
+        let a2: fn(f64, f64, f64) -> f64 = |a, _, _| a * a;
+        let ad: fn(f64, f64, f64) -> f64 = |_, ad, _| ad;
+        let a_ad: fn(f64, f64, f64) -> f64 = |a, ad, _| a * ad;
+        let i: fn(f64, f64, f64) -> f64 = |_, _, i| i;
+        let i2: fn(f64, f64, f64) -> f64 = |_, _, i| i * i;
+        let terms = |c: [f64; 7]| -> Truth {
+            vec![
+                ("1", c[0], one),
+                ("a", c[1], a),
+                ("a^2", c[2], a2),
+                ("ad", c[3], ad),
+                ("a*ad", c[4], a_ad),
+                ("I", c[5], i),
+                ("I^2", c[6], i2),
+            ]
+        };
+        [
+            terms([0.660, 0.0723, 0.0, -0.0204, -5.85e-5, 0.145, -0.0326]),
+            terms([0.0207, 0.00486, 1.16e-3, 6.93e-5, -2.24e-4, -4.24e-4, 0.0]),
+            terms([-0.223, -0.0435, 0.0, 0.0124, 4.42e-4, 0.0105, 0.0]),
+        ]
+    }
+
+    /// Runs the scaling on `truths` and checks A(I) against the pointwise
+    /// ratio rule at several intensities; returns the number of matrices.
+    fn check_against_finite_differences(truths: &[Truth; 3], tolerance: f64) -> usize {
+        let tunnel = TunnelCoefficients {
+            lift: surface_of(&truths[0]),
+            drag: surface_of(&truths[1]),
+            pitching_moment: surface_of(&truths[2]),
+            intensity_max_pct: 3.85,
+            dropped: Vec::new(),
+        };
+        let trim = TrimState {
+            derivative_alpha_rad: 0.05,
+            ..s4()
+        };
+        let r =
+            scale_avl_model(&eq_6_36(), &tunnel, &trim, &ScalingConventions::default()).unwrap();
+        let cells = [(0, 0), (0, 1), (1, 0), (1, 1), (2, 0), (2, 1)];
+        for i in [0.0, 0.89, 2.0, 3.85] {
+            let want =
+                ratio_rule_by_finite_differences([&truths[0], &truths[1], &truths[2]], &trim, i);
+            let got = r.model.a_at(i);
+            for (n, cell) in cells.iter().enumerate() {
+                assert!(
+                    (got[*cell] - want[n]).abs() <= tolerance * want[n].abs(),
+                    "I = {i}, entry {cell:?}: {} vs {}",
+                    got[*cell],
+                    want[n]
+                );
+            }
+        }
+        r.model.a.len()
+    }
+
+    #[test]
+    fn any_intensity_term_follows_the_ratio_rule_by_finite_differences() {
+        let ai: fn(f64, f64, f64) -> f64 = |a, _, i| a * i;
+        let adi: fn(f64, f64, f64) -> f64 = |_, ad, i| ad * i;
+        let i2: fn(f64, f64, f64) -> f64 = |_, _, i| i * i;
+        // The printed Table 4-13 terms: quadratic in I.
+        assert_eq!(
+            check_against_finite_differences(&table_4_13_truth(), 1e-8),
+            3
+        );
+        // α·I in CL and CM (turbulence changes the lift and moment slopes).
+        let mut alpha_i = table_4_13_truth();
+        alpha_i[0].push(("a*I", 4.0e-3, ai));
+        alpha_i[2].push(("a*I", -2.5e-3, ai));
+        assert_eq!(check_against_finite_differences(&alpha_i, 1e-8), 3);
+        // I² in CD and CM.
+        let mut squares = table_4_13_truth();
+        squares[1].push(("I^2", 2.0e-4, i2));
+        squares[2].push(("I^2", -1.5e-3, i2));
+        assert_eq!(check_against_finite_differences(&squares, 1e-8), 3);
+        // α̇·I in CL and CM: rational entries, a Taylor series of higher degree.
+        let mut alpha_dot_i = table_4_13_truth();
+        alpha_dot_i[0].push(("ad*I", 1.5e-3, adi));
+        alpha_dot_i[2].push(("ad*I", -8.0e-4, adi));
+        let degree = check_against_finite_differences(&alpha_dot_i, 1e-8) - 1;
+        assert!(degree > 2, "degree {degree}");
     }
 }

@@ -78,6 +78,11 @@ mavpc_engine::step_params! {
         /// Trim velocities: `body_components` (u0 = V cos α0, w0 = V sin α0) or
         /// `flight_speed_u0` (u0 = V).
         trim_velocity: TrimVelocity = TrimVelocity::BodyComponents, unit "";
+        /// Regression terms to leave out of the scaling, by name as in the
+        /// regression tables (`td*I`): needed only for a term the ratio rule
+        /// cannot map (a θ̇·I term would scale the q column); each one dropped
+        /// is noted in Eq 6-38.
+        drop_terms: Vec<String> = Vec::new(), unit "";
     }
 }
 
@@ -141,7 +146,7 @@ impl ConventionRow {
 impl Step for AvlRatioScaling {
     type Params = AvlScalingParams;
     const KIND: &'static str = "avl_scaling";
-    const VERSION: u32 = 1;
+    const VERSION: u32 = 2;
     const SUMMARY: &'static str =
         "AVL model made parametric in turbulence intensity by the ratio rule (Eq 6-37) → Eq 6-38";
 
@@ -157,8 +162,8 @@ impl Step for AvlRatioScaling {
 
     fn outputs(_: &AvlScalingParams) -> Vec<OutputSpec> {
         vec![
-            MODEL.output("Eq 6-38 as a ModelArtifact (A0 + A1·I + A2·I², I in %)"),
-            EQ_6_38.output("Eq 6-38: A0, A1, A2, B (I in %)"),
+            MODEL.output("Eq 6-38 as a ModelArtifact (A0 + A1·I + A2·I² + …, I in %)"),
+            EQ_6_38.output("Eq 6-38: A0, A1, A2 (and higher powers if the surface implies them), B (I in %)"),
             EQ_6_38_TEX.output("Eq 6-38 in LaTeX"),
             AVL_SCALING.output(
                 "per scaled entry: AVL value, tunnel-theory expression c0 + c1·I + c2·I², ratios, A1, A2",
@@ -173,7 +178,7 @@ impl Step for AvlRatioScaling {
         let regression = sweep_regression(inputs)?;
         let file = inputs.file("avl")?;
         let avl = parse_avl_model(file.text()?, &file.path)?;
-        let tunnel = TunnelCoefficients::from_models(&regression.models)
+        let tunnel = TunnelCoefficients::from_models(&regression.models, &p.drop_terms)
             .map_err(|e| anyhow::anyhow!("input `regression`: {e}"))?;
         let conventions = scaling_conventions(p);
         let trim = trim_state(p, &tunnel, &avl)?;
@@ -181,7 +186,8 @@ impl Step for AvlRatioScaling {
             .map_err(|e| anyhow::anyhow!("{}: {e}", file.path))?;
         let settings = settings(p, &trim, &conventions);
         let conventions_text: Vec<String> = settings.iter().map(convention_sentence).collect();
-        let notes = equation_notes(&regression, &avl, &conventions_text);
+        let mut notes = equation_notes(&regression, &avl, &scaling, &tunnel, &conventions_text);
+        notes.extend(calibration_warning(p.trim, &regression));
 
         let mut out = Outputs::new();
         out.value(
@@ -233,21 +239,64 @@ fn scaling_conventions(p: &AvlScalingParams) -> ScalingConventions {
 }
 
 /// The notes of Eq 6-38: provenance of the regression and of the AVL model,
-/// the form of A(I), and the conventions used.
+/// the form of A(I), terms left out, and the conventions used.
 fn equation_notes(
     regression: &FittedFamily,
     avl: &AvlModel,
+    scaling: &AvlScaling,
+    tunnel: &TunnelCoefficients,
     conventions: &[String],
 ) -> Vec<String> {
     let mut notes = vec![
         regression.data_note.clone(),
         avl.provenance_note.clone(),
-        "A(I) = A0 + A1·I + A2·I², I = turbulence intensity in %; A0 and B are the AVL model (Eq 6-36); \
-         only the u and w columns of rows u̇, ẇ, q̇ depend on I (ratio rule of Eq 6-37)."
-            .to_owned(),
+        format!(
+            "A(I) = {}, I = turbulence intensity in %; A0 and B are the AVL model (Eq 6-36); \
+             only the u and w columns of rows u̇, ẇ, q̇ depend on I (ratio rule of Eq 6-37).",
+            polynomial_form(scaling.model.a.len() - 1)
+        ),
     ];
+    if let Some(n) = scaling.series_degree {
+        notes.push(format!(
+            "The regression's α̇ derivatives depend on I, so the tunnel-theory entries are rational in I \
+             (through G = 1/(M + c·L_α̇ + s·D_α̇)): A(I) is their Taylor series about I = 0 to degree {n}, \
+             where the next term is below 1e-13 of G over I ≤ {} %.",
+            format_full(tunnel.intensity_max_pct)
+        ));
+    }
+    if !tunnel.dropped.is_empty() {
+        notes.push(format!(
+            "Left out of the scaling by the parameter `drop_terms`: {}.",
+            tunnel.dropped.join(", ")
+        ));
+    }
     notes.extend(conventions.iter().cloned());
     notes
+}
+
+/// With `trim: calibrated` on data other than the shipped reconstruction, a
+/// note that the calibrated trim belongs to the dissertation's data.
+fn calibration_warning(trim: TrimSource, regression: &FittedFamily) -> Option<String> {
+    let shipped = regression
+        .data_note
+        .starts_with("Computed from reconstructed data (");
+    (trim == TrimSource::Calibrated && !shipped).then(|| {
+        "Warning: `trim: calibrated` uses the trim state fitted to the dissertation's printed Eq 6-38 for its own \
+         data; these data are not the shipped reconstruction, so use `trim: a_priori` (α0 from the AVL model, \
+         trim coefficients from this regression at α0)."
+            .to_owned()
+    })
+}
+
+/// `A0 + A1·I + A2·I²`, or with more powers.
+fn polynomial_form(degree: usize) -> String {
+    let power = |k: usize| match k {
+        0 => "A0".to_owned(),
+        1 => "A1·I".to_owned(),
+        2 => "A2·I²".to_owned(),
+        k => format!("A{k}·I^{k}"),
+    };
+    (0..=degree).map(power).collect::<Vec<_>>().join(" + ")
 }
 
 fn trim_state(
@@ -266,7 +315,7 @@ fn trim_state(
         },
         TrimSource::APriori => {
             let alpha = trim_alpha_from_avl(&avl.longitudinal, avl.flight_speed_m_s)?;
-            let [cl, cd, cm] = tunnel.trim_at(alpha, p.slope_units);
+            let [cl, cd, cm] = tunnel.trim_at(p.slope_units.regression_alpha(alpha));
             TrimState {
                 alpha_rad: alpha,
                 mass_time_s: p.mass_time_s,
@@ -420,13 +469,13 @@ fn entries_table(scaling: &AvlScaling, note: &str) -> Table {
             expression_c0: e.expression[0],
             expression_c1_per_pct: e.expression[1],
             expression_c2_per_pct2: e.expression[2],
-            ratio_r1_per_pct: e.relative_linear_per_pct,
-            ratio_r2_per_pct2: e.relative_quadratic_per_pct2,
-            a1_per_pct: e.linear_coefficient,
-            a2_per_pct2: e.quadratic_coefficient,
+            ratio_r1_per_pct: e.relative_per_pct[0],
+            ratio_r2_per_pct2: e.relative_per_pct[1],
+            a1_per_pct: e.coefficients[0],
+            a2_per_pct2: e.coefficients[1],
         })
         .collect();
-    AVL_SCALING
+    let table = AVL_SCALING
         .table(
             "AVL-ratio scaling of Eq 6-37 per entry: A_ij(I) = A_AVL,ij·P_ij(I)/P_ij(0)",
             &rows,
@@ -438,5 +487,200 @@ fn entries_table(scaling: &AvlScaling, note: &str) -> Table {
         .note(
             "P_ij: normalized tunnel-theory expression of entry (i, j) from Eq 6-25…6-34 with the Table 4-13 \
              coefficients (constant factors that cancel in the ratio dropped); r1 = c1/c0, r2 = c2/c0.",
+        );
+    match scaling.model.a.len() - 1 {
+        2 => table,
+        degree => table.note(format!(
+            "A(I) has degree {degree} in I: the powers above I² are in results/models/eq_6_38.json."
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Linearize, ModalParametric};
+    use mavpc_engine::{Artifact, ArtifactName, StepRun};
+    use mavpc_steps_ch4::dynamic_regression::{self, DynamicRegression};
+    use std::path::{Path, PathBuf};
+
+    fn root() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../..")
+    }
+
+    /// The shipped sweep data with `extra(α, α̇, θ̇, I)` added to CL and CM
+    /// (the regression's noise is orthogonal to the full quadratic, so the
+    /// fit returns the shipped coefficients plus the added term), written to
+    /// a scratch directory; returns that directory.
+    fn generated_data(
+        name: &str,
+        extra_cl: f64,
+        extra_cm: f64,
+        term: fn([f64; 4]) -> f64,
+    ) -> PathBuf {
+        let text =
+            std::fs::read_to_string(root().join("data/tunnel/dynamic_reef_sweep.csv")).unwrap();
+        let mut lines: Vec<String> = Vec::new();
+        let mut header: Vec<String> = Vec::new();
+        for line in text.lines() {
+            if line.starts_with('#') {
+                continue; // not the shipped reconstruction any more
+            }
+            if header.is_empty() {
+                header = line.split(',').map(str::to_owned).collect();
+                lines.push(line.to_owned());
+                continue;
+            }
+            let mut cells: Vec<String> = line.split(',').map(str::to_owned).collect();
+            let col = |n: &str| header.iter().position(|h| h == n).unwrap();
+            let x = |n: &str| cells[col(n)].parse::<f64>().unwrap();
+            let t = term([
+                x("alpha_deg"),
+                x("alpha_dot_deg_s"),
+                x("theta_dot_deg_s"),
+                x("turbulence_intensity_pct"),
+            ]);
+            let updated = [("CL", extra_cl), ("CM", extra_cm)].map(|(c, k)| (col(c), x(c) + k * t));
+            for (j, v) in updated {
+                cells[j] = format!("{v:.12e}");
+            }
+            lines.push(cells.join(","));
+        }
+        let dir =
+            std::env::temp_dir().join(format!("mavpc-avl-scaling-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("data/tunnel")).unwrap();
+        std::fs::create_dir_all(dir.join("data/avl")).unwrap();
+        std::fs::write(dir.join("data/tunnel/sweep.csv"), lines.join("\n")).unwrap();
+        std::fs::copy(
+            root().join("data/avl/genmav.yaml"),
+            dir.join("data/avl/genmav.yaml"),
         )
+        .unwrap();
+        dir
+    }
+
+    /// dynamic_regression → avl_scaling (a-priori trim) → linearize →
+    /// modal_parametric on `dir`; returns the regression and Eq 6-38.
+    fn chain(
+        dir: &Path,
+        params: &AvlScalingParams,
+    ) -> anyhow::Result<(FittedFamily, ModelArtifact, Vec<String>)> {
+        let regression = StepRun::new()
+            .file("data", dir, "data/tunnel/sweep.csv")?
+            .run::<DynamicRegression>(&Default::default())?;
+        let scaling = StepRun::new()
+            .output(
+                "regression",
+                &regression,
+                "dynamic_sweep",
+                dynamic_regression::MODEL.name(),
+            )?
+            .file("avl", dir, "data/avl/genmav.yaml")?
+            .run::<AvlRatioScaling>(params)?;
+        let linear = StepRun::new()
+            .output("model", &scaling, "avl_scaling", MODEL.name())?
+            .run::<Linearize>(&Default::default())?;
+        StepRun::new()
+            .output("quadratic", &scaling, "avl_scaling", MODEL.name())?
+            .output(
+                "linear",
+                &linear,
+                "linearize",
+                crate::linearize::MODEL.name(),
+            )?
+            .run::<ModalParametric>(&Default::default())?;
+        let fitted: FittedFamily = value(&regression, dynamic_regression::MODEL.name());
+        let model: ModelArtifact = value(&scaling, MODEL.name());
+        let eq: serde_json::Value = value(&scaling, EQ_6_38.artifact_name());
+        let notes = eq["notes"]
+            .as_array()
+            .map(|n| {
+                n.iter()
+                    .filter_map(|s| s.as_str().map(str::to_owned))
+                    .collect()
+            })
+            .unwrap_or_default();
+        Ok((fitted, model, notes))
+    }
+
+    fn value<T: serde::de::DeserializeOwned>(outputs: &Outputs, name: &str) -> T {
+        match outputs.get(name) {
+            Some(Artifact::Value(v)) => serde_json::from_value(v.clone()).unwrap(),
+            _ => panic!("no value artifact `{name}`"),
+        }
+    }
+
+    fn a_priori() -> AvlScalingParams {
+        AvlScalingParams {
+            trim: TrimSource::APriori,
+            ..Default::default()
+        }
+    }
+
+    fn coefficient(f: &FittedFamily, response: usize, term: &str) -> f64 {
+        f.models[response]
+            .fit
+            .natural_coefficient(term)
+            .unwrap_or(0.0)
+    }
+
+    #[test]
+    fn an_alpha_intensity_term_runs_through_the_whole_chain() {
+        let dir = generated_data("alpha-i", 4.0e-3, -2.5e-3, |[a, _, _, i]| a * i);
+        let (fitted, model, notes) = chain(&dir, &a_priori()).unwrap();
+        // The regression recovers the generating terms.
+        assert!((coefficient(&fitted, 0, "a*I") - 4.0e-3).abs() < 1e-9);
+        assert!((coefficient(&fitted, 2, "a*I") + 2.5e-3).abs() < 1e-9);
+        // Eq 6-38 stays quadratic; the w column's I slope follows CL_α(I).
+        assert_eq!(model.model.a.len(), 3);
+        assert!(
+            notes
+                .iter()
+                .any(|n| n.starts_with("A(I) = A0 + A1·I + A2·I²,")),
+            "{notes:?}"
+        );
+        // Not the shipped data with `trim: a_priori`: no calibration warning.
+        assert!(!notes.iter().any(|n| n.starts_with("Warning")), "{notes:?}");
+        // With the calibrated trim the run warns that it belongs to other data.
+        let (_, _, calibrated) = chain(&dir, &Default::default()).unwrap();
+        assert!(
+            calibrated
+                .iter()
+                .any(|n| n.starts_with("Warning: `trim: calibrated`")),
+            "{calibrated:?}"
+        );
+        std::fs::remove_dir_all(dir).ok();
+    }
+
+    #[test]
+    fn an_alpha_dot_intensity_term_gives_a_higher_degree_that_the_chain_accepts() {
+        let dir = generated_data("alpha-dot-i", 1.5e-3, -8.0e-4, |[_, ad, _, i]| ad * i);
+        let (fitted, model, notes) = chain(&dir, &a_priori()).unwrap();
+        assert!((coefficient(&fitted, 0, "ad*I") - 1.5e-3).abs() < 1e-9);
+        assert!(model.model.a.len() > 3, "{}", model.model.a.len());
+        assert!(
+            notes
+                .iter()
+                .any(|n| n.contains("Taylor series about I = 0 to degree")),
+            "{notes:?}"
+        );
+        std::fs::remove_dir_all(dir).ok();
+    }
+
+    #[test]
+    fn a_pitch_rate_intensity_term_is_named_and_can_be_dropped() {
+        let dir = generated_data("theta-dot-i", 0.0, 3.0e-3, |[_, _, td, i]| td * i);
+        let e = chain(&dir, &a_priori()).unwrap_err().to_string();
+        assert!(e.contains("`td*I`") && e.contains("drop_terms"), "{e}");
+        let dropped = AvlScalingParams {
+            drop_terms: vec!["td*I".to_owned()],
+            ..a_priori()
+        };
+        let (_, _, notes) = chain(&dir, &dropped).unwrap();
+        assert!(
+            notes.iter().any(|n| n.contains("`drop_terms`: CM: td*I")),
+            "{notes:?}"
+        );
+        std::fs::remove_dir_all(dir).ok();
+    }
 }
