@@ -6,7 +6,7 @@
 use super::tunnel_data::{read_dynamic, read_static, StaticLevels};
 use mavpc_aero::tunnel::{
     columns, design_summary, family_design_points, DesignSummary, DynamicFamily, DynamicRun,
-    FactorLevels,
+    FactorLevels, StaticRun,
 };
 use mavpc_engine::InputFile;
 use mavpc_numerics::regression::Units;
@@ -137,6 +137,9 @@ fn off_design_lines(design: &DesignSummary) -> Vec<String> {
         .collect()
 }
 
+/// A condition column of the static tests and its value in a run.
+type StaticCondition = (&'static str, fn(&StaticRun) -> f64);
+
 fn check_static(file: &InputFile) -> anyhow::Result<Vec<String>> {
     let (runs, drift_corrected) = read_static(file, &StaticLevels::default())?;
     let mut lines = vec![format!(
@@ -149,7 +152,7 @@ fn check_static(file: &InputFile) -> anyhow::Result<Vec<String>> {
             ""
         }
     )];
-    let conditions: [(&str, fn(&mavpc_aero::tunnel::StaticRun) -> f64); 4] = [
+    let conditions: [StaticCondition; 4] = [
         (columns::SWEEP_LE.name, |r| r.sweep_le_deg),
         (columns::TURBULENCE_INTENSITY.name, |r| {
             r.turbulence_intensity_pct
