@@ -11,12 +11,12 @@
 //! see the same noise: common random numbers.
 
 use super::data::{AircraftData, PgLevel, ProgramData};
-use super::model::GustInputs;
+use super::model::{GustInputs, GustLanes, LANES};
 use super::Case1967Error;
 use mavpc_numerics::turbulence::filters::{GUST_ANGLE, GUST_ANGLE_RATE, ROLL_RATE_GUST};
 use mavpc_numerics::turbulence::{
     case_gust_angle_filter, case_roll_gradient_filter, Correlator, DiscreteShapingFilter,
-    GustProcess, ShapingFilter,
+    FixedGustProcess, ShapingFilter,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -125,32 +125,37 @@ pub struct UnitGust {
     pub roll_rate: f64,
 }
 
-/// Generates a unit gust sample at the bank's step.
-pub struct UnitGustGenerator<'b> {
-    bank: &'b GustFilterBank,
+/// States of Case's α_g/β_g filter and of his p̂_g filter.
+const ANGLE_STATES: usize = 3;
+const ROLL_STATES: usize = 5;
+
+/// Generates a unit gust sample at the bank's step (fixed-size filters: this
+/// is the inner loop of the program of runs).
+pub struct UnitGustGenerator {
+    outputs: [usize; 3],
     rng: ChaCha8Rng,
-    first: GustProcess<'b>,
-    second: GustProcess<'b>,
-    roll: GustProcess<'b>,
+    first: FixedGustProcess<ANGLE_STATES>,
+    second: FixedGustProcess<ANGLE_STATES>,
+    roll: FixedGustProcess<ROLL_STATES>,
 }
 
-impl<'b> UnitGustGenerator<'b> {
+impl UnitGustGenerator {
     /// Stationary start; draws in the fixed order first, second, roll.
-    pub fn new(bank: &'b GustFilterBank, mut rng: ChaCha8Rng) -> Self {
-        let first = GustProcess::stationary(&bank.angle_discrete, &mut rng);
-        let second = GustProcess::stationary(&bank.angle_discrete, &mut rng);
-        let roll = GustProcess::stationary(&bank.roll_discrete, &mut rng);
-        Self {
-            bank,
+    pub fn new(bank: &GustFilterBank, mut rng: ChaCha8Rng) -> Result<Self, Case1967Error> {
+        let first = FixedGustProcess::stationary(&bank.angle_discrete, &mut rng)?;
+        let second = FixedGustProcess::stationary(&bank.angle_discrete, &mut rng)?;
+        let roll = FixedGustProcess::stationary(&bank.roll_discrete, &mut rng)?;
+        Ok(Self {
+            outputs: bank.outputs,
             rng,
             first,
             second,
             roll,
-        }
+        })
     }
 
     pub fn current(&self) -> UnitGust {
-        let [y, dy, p] = self.bank.outputs;
+        let [y, dy, p] = self.outputs;
         UnitGust {
             angle: [self.first.output(y), self.second.output(y)],
             angle_rate: [self.first.output(dy), self.second.output(dy)],
@@ -193,6 +198,7 @@ impl GustScaling {
 
     /// α_g = σ̂·n4-mix, β_g = σ̂·n5-mix (Appendix C correlator), α̇_g alike,
     /// p̂_g = gain·unit output.
+    #[inline(always)]
     pub fn apply(&self, u: &UnitGust) -> GustInputs {
         let (alpha_g, beta_g) = self.correlator.mix(u.angle[0], u.angle[1]);
         let (alpha_g_rate, _) = self.correlator.mix(u.angle_rate[0], u.angle_rate[1]);
@@ -201,6 +207,20 @@ impl GustScaling {
             alpha_g_rate: self.sigma_hat * alpha_g_rate,
             beta_g: self.sigma_hat * beta_g,
             p_g: self.roll_gain * u.roll_rate,
+        }
+    }
+}
+
+impl GustScaling {
+    /// [`GustScaling::apply`] in every lane.
+    #[inline(always)]
+    pub fn apply_lanes(&self, u: &[UnitGust; LANES]) -> GustLanes {
+        let g: [GustInputs; LANES] = std::array::from_fn(|l| self.apply(&u[l]));
+        GustLanes {
+            alpha_g: std::array::from_fn(|l| g[l].alpha_g),
+            alpha_g_rate: std::array::from_fn(|l| g[l].alpha_g_rate),
+            beta_g: std::array::from_fn(|l| g[l].beta_g),
+            p_g: std::array::from_fn(|l| g[l].p_g),
         }
     }
 }
@@ -240,7 +260,7 @@ mod tests {
         }
         let bank = GustFilterBank::new(0.075, 0.0173).unwrap();
         let draw = |id: GustSampleId| {
-            let mut g = UnitGustGenerator::new(&bank, id.rng(42));
+            let mut g = UnitGustGenerator::new(&bank, id.rng(42)).unwrap();
             (0..50).map(|_| g.advance().angle[0]).collect::<Vec<_>>()
         };
         assert_eq!(draw(a), draw(a));
@@ -260,7 +280,7 @@ mod tests {
             scale_ft: 500,
             index: 0,
         };
-        let mut g = UnitGustGenerator::new(&bank, id.rng(1));
+        let mut g = UnitGustGenerator::new(&bank, id.rng(1)).unwrap();
         let scaling = GustScaling {
             sigma_hat: 0.04,
             correlator: Correlator::from_correlation(0.5).unwrap(),

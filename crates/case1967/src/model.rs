@@ -43,6 +43,23 @@ pub const PHI: usize = 5;
 /// Indices of the lateral states (β, p̂, r̂, φ).
 pub const LATERAL: [usize; 4] = [BETA, ROLL_RATE, YAW_RATE, PHI];
 
+/// Replicate runs advanced together, one per lane, so that the compiler
+/// vectorises the simulation across replicates.
+pub const LANES: usize = 4;
+/// One value per lane.
+pub type Lanes = [f64; LANES];
+/// A state per lane, structure of arrays: `x[k][l]` is state `k` of lane `l`.
+pub type StateLanes = [Lanes; 6];
+
+/// Gust inputs per lane.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GustLanes {
+    pub alpha_g: Lanes,
+    pub alpha_g_rate: Lanes,
+    pub beta_g: Lanes,
+    pub p_g: Lanes,
+}
+
 /// The settings Case varied between runs that enter the equations.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FlightCondition {
@@ -207,7 +224,7 @@ impl Eq27Model {
     }
 
     /// Dx of Eq 2.7 with coupling factor κ (1 coupled, 0 uncoupled).
-    #[inline]
+    #[inline(always)]
     pub fn derivative(&self, x: &State, g: &GustInputs, kappa: f64) -> State {
         let (alpha, q, beta, p, r, phi) = (
             x[ALPHA],
@@ -252,6 +269,29 @@ impl Eq27Model {
         let p_dot = m[0][0] * roll + m[0][1] * yaw;
         let r_dot = m[1][0] * roll + m[1][1] * yaw;
         State::new(alpha_dot, q_dot, beta_dot, p_dot, r_dot, p)
+    }
+
+    /// [`Eq27Model::derivative`] in every lane: the same function, so the
+    /// same operations in the same order (and the same bits) per lane.
+    #[inline(always)]
+    pub fn derivative_lanes(&self, x: &StateLanes, g: &GustLanes, kappa: f64) -> StateLanes {
+        let mut dx = [[0.0; LANES]; 6];
+        for l in 0..LANES {
+            let d = self.derivative(
+                &State::from_fn(|k, _| x[k][l]),
+                &GustInputs {
+                    alpha_g: g.alpha_g[l],
+                    alpha_g_rate: g.alpha_g_rate[l],
+                    beta_g: g.beta_g[l],
+                    p_g: g.p_g[l],
+                },
+                kappa,
+            );
+            for (k, row) in dx.iter_mut().enumerate() {
+                row[l] = d[k];
+            }
+        }
+        dx
     }
 
     /// The uncoupled (κ = 0) model is affine in (x, g): its matrices are read

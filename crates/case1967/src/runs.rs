@@ -9,6 +9,7 @@
 
 use super::data::{CaseData, VariantSet};
 use super::gusts::SampleKind;
+use super::model::LANES;
 use super::program::RunCase;
 use super::response::ResponseSet;
 use super::simulate::{PairOutcome, Simulation, SimulationConfig};
@@ -96,20 +97,23 @@ pub fn run_program_with_progress(
         base_seed: config.base_seed,
     };
     let duration_s = data.program.run_length_s.value;
-    let tasks: Vec<(usize, u32)> = (0..groups.len())
-        .flat_map(|g| (0..config.replicates).map(move |r| (g, r)))
+    // One task per aircraft and scale and block of LANES replicates, which
+    // are advanced together.
+    let replicates: Vec<u32> = (0..config.replicates).collect();
+    let tasks: Vec<(usize, &[u32])> = (0..groups.len())
+        .flat_map(|g| replicates.chunks(LANES).map(move |block| (g, block)))
         .collect();
     let outcomes = tasks
         .par_iter()
-        .map(|&(g, r)| {
-            let outcome =
-                simulation.run_sample(&groups[g], SampleKind::Replicate, r, duration_s, None);
-            sample_done();
-            outcome
+        .map(|&(g, block)| {
+            let outcomes =
+                simulation.run_samples(&groups[g], SampleKind::Replicate, block, duration_s, None);
+            block.iter().for_each(|_| sample_done());
+            outcomes
         })
         .collect::<Result<Vec<_>, _>>()?;
     let mut by_case: Vec<Vec<PairOutcome>> = vec![Vec::new(); cases.len()];
-    for outcome in outcomes {
+    for outcome in outcomes.into_iter().flatten() {
         for pair in outcome.pairs {
             if let Some(i) = cases.iter().position(|c| c.id == pair.case_id) {
                 by_case[i].push(pair);

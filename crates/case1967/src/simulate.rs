@@ -13,17 +13,22 @@
 //!   mean);
 //! - batch variances over consecutive batches (long runs);
 //! - the peak |deviation| after the burn-in.
+//!
+//! Up to [`LANES`] replicate samples are advanced together, one per lane of
+//! structure-of-arrays states, so that the compiler vectorises across
+//! replicates; every lane performs the operations of a lone run in the same
+//! order, so a sample's results do not depend on its lane or neighbours.
 
 use super::data::{AircraftData, CaseData, VariantSet};
 use super::gusts::{
     scale_ft_key, GustFilterBank, GustSampleId, GustScaling, SampleKind, UnitGust,
     UnitGustGenerator,
 };
-use super::model::{Eq27Model, GustInputs, State};
+use super::model::{Eq27Model, GustInputs, Lanes, State, StateLanes, LANES};
 use super::program::RunCase;
 use super::response::{ResponseSet, Variable};
 use super::Case1967Error;
-use mavpc_numerics::turbulence::{rk4_step_sampled, Rk4Stage, RunningMeanVariance};
+use mavpc_numerics::turbulence::{rk4_step_sampled_lanes, Rk4Stage, RunningMeanVariance};
 use serde::{Deserialize, Serialize};
 
 /// Thresholds beyond which a run counts as divergent (besides non-finite
@@ -159,11 +164,17 @@ pub struct SampleOutcome {
     pub pairs: Vec<PairOutcome>,
     /// One per case when recording was asked for, else empty.
     pub histories: Vec<TimeHistory>,
+    /// States × RK4 steps simulated for this sample (every arm): the unit
+    /// of the simulation's cost.
+    pub state_steps: u64,
 }
 
 const N_VAR: usize = Variable::ALL.len();
+/// One value per variable and lane.
+type VariableLanes = [Lanes; N_VAR];
 
-/// Case's circuits plus the plain and batch statistics of one arm.
+/// Case's circuits plus the plain and batch statistics of one arm in one
+/// lane, as read at the end of a run.
 #[derive(Debug, Clone)]
 struct Meters {
     circuits: [RunningMeanVariance; N_VAR],
@@ -172,10 +183,6 @@ struct Meters {
     count: u64,
     peak: [f64; N_VAR],
     max_mean: [f64; N_VAR],
-    batch_sum: [f64; N_VAR],
-    batch_sum_sq: [f64; N_VAR],
-    batch_count: u64,
-    batch_length: u64,
     batches: Vec<ResponseSet<f64>>,
 }
 
@@ -188,56 +195,6 @@ fn rms_about_mean(sum: f64, sum_sq: f64, n: u64) -> f64 {
 }
 
 impl Meters {
-    fn new(circuit: RunningMeanVariance, batch_length: u64) -> Self {
-        Self {
-            circuits: [circuit; N_VAR],
-            sum: [0.0; N_VAR],
-            sum_sq: [0.0; N_VAR],
-            count: 0,
-            peak: [0.0; N_VAR],
-            max_mean: [0.0; N_VAR],
-            batch_sum: [0.0; N_VAR],
-            batch_sum_sq: [0.0; N_VAR],
-            batch_count: 0,
-            batch_length,
-            batches: Vec::new(),
-        }
-    }
-
-    /// Records one sample of deviations; `plain` after the burn-in.
-    fn record(&mut self, deviation: &[f64; N_VAR], plain: bool) {
-        for (i, &d) in deviation.iter().enumerate() {
-            self.circuits[i].update(d);
-            self.max_mean[i] = self.max_mean[i].max(self.circuits[i].mean().abs());
-        }
-        if !plain {
-            return;
-        }
-        for (i, &d) in deviation.iter().enumerate() {
-            self.sum[i] += d;
-            self.sum_sq[i] += d * d;
-            self.peak[i] = self.peak[i].max(d.abs());
-        }
-        self.count += 1;
-        if self.batch_length == 0 {
-            return;
-        }
-        for (i, &d) in deviation.iter().enumerate() {
-            self.batch_sum[i] += d;
-            self.batch_sum_sq[i] += d * d;
-        }
-        self.batch_count += 1;
-        if self.batch_count == self.batch_length {
-            let (s, s2, n) = (self.batch_sum, self.batch_sum_sq, self.batch_count);
-            self.batches.push(ResponseSet::from_fn(|v| {
-                rms_about_mean(s[v.position()], s2[v.position()], n)
-            }));
-            self.batch_sum = [0.0; N_VAR];
-            self.batch_sum_sq = [0.0; N_VAR];
-            self.batch_count = 0;
-        }
-    }
-
     fn outcome(&self, divergence: Option<Divergence>) -> ArmOutcome {
         ArmOutcome {
             circuit_rms: ResponseSet::from_fn(|v| self.circuits[v.position()].rms()),
@@ -260,63 +217,229 @@ impl Meters {
     }
 }
 
-/// One arm: a model, its gust scaling, state, coupling factor, meters and
-/// divergence flag.
+/// The meters of one arm in every lane (structure of arrays).
+#[derive(Debug, Clone)]
+struct MeterLanes {
+    /// The circuit's weight and zero start.
+    circuit: RunningMeanVariance,
+    mean: VariableLanes,
+    variance: VariableLanes,
+    sum: VariableLanes,
+    sum_sq: VariableLanes,
+    count: u64,
+    peak: VariableLanes,
+    max_mean: VariableLanes,
+    batch_sum: VariableLanes,
+    batch_sum_sq: VariableLanes,
+    batch_count: u64,
+    batch_length: u64,
+    batches: Vec<[ResponseSet<f64>; LANES]>,
+}
+
+impl MeterLanes {
+    fn new(circuit: RunningMeanVariance, batch_length: u64) -> Self {
+        let zero = [[0.0; LANES]; N_VAR];
+        Self {
+            circuit,
+            mean: [[circuit.mean(); LANES]; N_VAR],
+            variance: [[circuit.variance(); LANES]; N_VAR],
+            sum: zero,
+            sum_sq: zero,
+            count: 0,
+            peak: zero,
+            max_mean: zero,
+            batch_sum: zero,
+            batch_sum_sq: zero,
+            batch_count: 0,
+            batch_length,
+            batches: Vec::new(),
+        }
+    }
+
+    /// Records one sample of deviations in every lane; `plain` after the
+    /// burn-in.
+    #[inline(always)]
+    fn record(&mut self, deviation: &VariableLanes, plain: bool) {
+        let weight = self.circuit.weight();
+        for (i, d) in deviation.iter().enumerate() {
+            for l in 0..LANES {
+                let (mean, variance) = (&mut self.mean[i][l], &mut self.variance[i][l]);
+                RunningMeanVariance::update_parts(weight, mean, variance, d[l]);
+                self.max_mean[i][l] = self.max_mean[i][l].max(mean.abs());
+            }
+        }
+        if !plain {
+            return;
+        }
+        for (i, d) in deviation.iter().enumerate() {
+            for l in 0..LANES {
+                self.sum[i][l] += d[l];
+                self.sum_sq[i][l] += d[l] * d[l];
+                self.peak[i][l] = self.peak[i][l].max(d[l].abs());
+            }
+        }
+        self.count += 1;
+        if self.batch_length > 0 {
+            self.record_batch(deviation);
+        }
+    }
+
+    fn record_batch(&mut self, deviation: &VariableLanes) {
+        for (i, d) in deviation.iter().enumerate() {
+            for l in 0..LANES {
+                self.batch_sum[i][l] += d[l];
+                self.batch_sum_sq[i][l] += d[l] * d[l];
+            }
+        }
+        self.batch_count += 1;
+        if self.batch_count == self.batch_length {
+            let (s, s2, n) = (&self.batch_sum, &self.batch_sum_sq, self.batch_count);
+            self.batches.push(std::array::from_fn(|l| {
+                ResponseSet::from_fn(|v| rms_about_mean(s[v.position()][l], s2[v.position()][l], n))
+            }));
+            self.batch_sum = [[0.0; LANES]; N_VAR];
+            self.batch_sum_sq = [[0.0; LANES]; N_VAR];
+            self.batch_count = 0;
+        }
+    }
+
+    /// The meters of lane `l`.
+    fn lane(&self, l: usize) -> Meters {
+        let at = |m: &VariableLanes| std::array::from_fn(|i| m[i][l]);
+        Meters {
+            circuits: std::array::from_fn(|i| {
+                self.circuit
+                    .with_initial(self.mean[i][l], self.variance[i][l])
+            }),
+            sum: at(&self.sum),
+            sum_sq: at(&self.sum_sq),
+            count: self.count,
+            peak: at(&self.peak),
+            max_mean: at(&self.max_mean),
+            batches: self.batches.iter().map(|b| b[l].clone()).collect(),
+        }
+    }
+}
+
+/// What a history records of one arm in one lane at one step.
+#[derive(Debug, Clone, Copy)]
+struct HistoryPoint {
+    response: [f64; N_VAR],
+    mean: [f64; N_VAR],
+    variance: [f64; N_VAR],
+}
+
+/// A lane stopped by a divergence: its outcome and history point, frozen at
+/// the step the divergence was detected (the lane's arithmetic goes on, and
+/// is ignored).
+#[derive(Debug, Clone)]
+struct Stopped {
+    outcome: ArmOutcome,
+    point: HistoryPoint,
+}
+
+/// One arm in every lane: a model, its gust scaling, the states, coupling
+/// factor, meters and stopped lanes.
 #[derive(Debug, Clone)]
 struct Arm {
     model: Eq27Model,
     scaling: GustScaling,
     equilibrium: State,
     kappa: f64,
-    state: State,
-    meters: Meters,
-    divergence: Option<Divergence>,
-    history: Option<ArmHistory>,
+    state: StateLanes,
+    meters: MeterLanes,
+    stopped: [Option<Stopped>; LANES],
+    /// One per lane, when recording.
+    history: Option<Vec<ArmHistory>>,
 }
 
 impl Arm {
+    /// One RK4 step of every lane on the unit gusts at its start, middle
+    /// and end.
+    #[inline(always)]
     fn step(
         &mut self,
-        unit: &[UnitGust; 3],
+        unit: &[[UnitGust; LANES]; 3],
         step_asec: f64,
         time_s: f64,
         plain: bool,
         criteria: &DivergenceCriteria,
     ) {
-        if self.divergence.is_some() {
-            return;
-        }
-        let gusts = unit.map(|u| self.scaling.apply(&u));
+        let gusts = unit.map(|u| self.scaling.apply_lanes(&u));
         let (model, kappa) = (&self.model, self.kappa);
-        self.state = rk4_step_sampled(&self.state, step_asec, |stage, x| {
+        self.state = rk4_step_sampled_lanes(&self.state, step_asec, |stage, x| {
             let g = match stage {
                 Rk4Stage::Start => &gusts[0],
                 Rk4Stage::Middle => &gusts[1],
                 Rk4Stage::End => &gusts[2],
             };
-            model.derivative(x, g, kappa)
+            model.derivative_lanes(x, g, kappa)
         });
-        let deviation: [f64; N_VAR] = std::array::from_fn(|i| {
+        let deviation: VariableLanes = std::array::from_fn(|i| {
             let k = Variable::ALL[i].state_index();
-            self.state[k] - self.equilibrium[k]
+            std::array::from_fn(|l| self.state[k][l] - self.equilibrium[k])
         });
         self.meters.record(&deviation, plain);
-        self.divergence = detect_divergence(&deviation, &self.meters, time_s, criteria);
+        if beyond_criteria(&deviation, &self.meters.mean, criteria) {
+            self.stop_divergent(&deviation, time_s, criteria);
+        }
+    }
+
+    /// Freezes every lane not yet stopped that diverged at this step.
+    #[cold]
+    fn stop_divergent(
+        &mut self,
+        deviation: &VariableLanes,
+        time_s: f64,
+        criteria: &DivergenceCriteria,
+    ) {
+        for l in 0..LANES {
+            if self.stopped[l].is_some() {
+                continue;
+            }
+            let d = std::array::from_fn(|i| deviation[i][l]);
+            let mean = std::array::from_fn(|i| self.meters.mean[i][l]);
+            if let Some(divergence) = detect_divergence(&d, &mean, time_s, criteria) {
+                self.stopped[l] = Some(Stopped {
+                    outcome: self.meters.lane(l).outcome(Some(divergence)),
+                    point: self.point(l),
+                });
+            }
+        }
+    }
+
+    /// The history point of lane `l` now.
+    fn point(&self, l: usize) -> HistoryPoint {
+        HistoryPoint {
+            response: std::array::from_fn(|i| {
+                let k = Variable::ALL[i].state_index();
+                self.state[k][l] - self.equilibrium[k]
+            }),
+            mean: std::array::from_fn(|i| self.meters.mean[i][l]),
+            variance: std::array::from_fn(|i| self.meters.variance[i][l]),
+        }
+    }
+
+    /// The outcome of lane `l`.
+    fn outcome(&self, l: usize) -> ArmOutcome {
+        match &self.stopped[l] {
+            Some(stopped) => stopped.outcome.clone(),
+            None => self.meters.lane(l).outcome(None),
+        }
     }
 
     fn record_history(&mut self) {
-        if let Some(h) = self.history.as_mut() {
-            for (i, v) in Variable::ALL.iter().enumerate() {
-                let k = v.state_index();
-                h.response
-                    .get_mut(*v)
-                    .push(self.state[k] - self.equilibrium[k]);
-                h.running_mean
-                    .get_mut(*v)
-                    .push(self.meters.circuits[i].mean());
-                h.running_variance
-                    .get_mut(*v)
-                    .push(self.meters.circuits[i].variance());
+        let points: [HistoryPoint; LANES] = std::array::from_fn(|l| match &self.stopped[l] {
+            Some(stopped) => stopped.point,
+            None => self.point(l),
+        });
+        if let Some(histories) = self.history.as_mut() {
+            for (h, p) in histories.iter_mut().zip(&points) {
+                for (i, v) in Variable::ALL.iter().enumerate() {
+                    h.response.get_mut(*v).push(p.response[i]);
+                    h.running_mean.get_mut(*v).push(p.mean[i]);
+                    h.running_variance.get_mut(*v).push(p.variance[i]);
+                }
             }
         }
     }
@@ -338,6 +461,25 @@ impl Arm {
     }
 }
 
+/// Whether any lane is beyond the divergence criteria (or not finite): the
+/// vectorisable test ahead of [`detect_divergence`], true exactly when
+/// that finds a divergence in some lane.
+#[inline(always)]
+fn beyond_criteria(
+    deviation: &VariableLanes,
+    mean: &VariableLanes,
+    criteria: &DivergenceCriteria,
+) -> bool {
+    let mut beyond = false;
+    for (d, m) in deviation.iter().zip(mean) {
+        for l in 0..LANES {
+            beyond |= !(d[l].abs() <= criteria.max_abs_deviation)
+                | !(m[l].abs() <= criteria.max_abs_running_mean);
+        }
+    }
+    beyond
+}
+
 /// Replaces the α entries of `uncoupled` by those of `coupled`: α does not
 /// depend on κ, and a shared uncoupled arm integrates another case's α.
 fn with_alpha_of(uncoupled: &mut ArmOutcome, coupled: &ArmOutcome) {
@@ -354,12 +496,12 @@ fn with_alpha_of(uncoupled: &mut ArmOutcome, coupled: &ArmOutcome) {
 
 fn detect_divergence(
     deviation: &[f64; N_VAR],
-    meters: &Meters,
+    means: &[f64; N_VAR],
     time_s: f64,
     criteria: &DivergenceCriteria,
 ) -> Option<Divergence> {
     deviation.iter().enumerate().find_map(|(i, &d)| {
-        let mean = meters.circuits[i].mean();
+        let mean = means[i];
         let reason = if !d.is_finite() || !mean.is_finite() {
             DivergenceReason::NonFinite
         } else if d.abs() > criteria.max_abs_deviation {
@@ -418,11 +560,11 @@ impl Arms {
     }
 }
 
-/// The recorded steps: their times and unit gusts.
+/// The recorded steps: their times and unit gusts (per lane).
 #[derive(Default)]
 struct Recording {
     times_s: Vec<f64>,
-    gusts: Vec<UnitGust>,
+    gusts: Vec<[UnitGust; LANES]>,
 }
 
 /// The first of `cases`, which must all be of one aircraft and scale (a gust
@@ -455,9 +597,10 @@ fn case_history(
     coupled: &Arm,
     uncoupled: &Arm,
     recording: &Recording,
+    lane: usize,
 ) -> Option<TimeHistory> {
-    let (ch, uh) = (coupled.history.as_ref()?, uncoupled.history.as_ref()?);
-    let mut uh = uh.clone();
+    let ch = coupled.history.as_ref()?.get(lane)?;
+    let mut uh = uncoupled.history.as_ref()?.get(lane)?.clone();
     uh.response.alpha.clone_from(&ch.response.alpha);
     uh.running_mean.alpha.clone_from(&ch.running_mean.alpha);
     uh.running_variance
@@ -466,7 +609,7 @@ fn case_history(
     let gusts: Vec<GustInputs> = recording
         .gusts
         .iter()
-        .map(|g| coupled.scaling.apply(g))
+        .map(|g| coupled.scaling.apply(&g[lane]))
         .collect();
     Some(TimeHistory {
         case_id: case.id.clone(),
@@ -497,14 +640,43 @@ impl Simulation<'_> {
         duration_s: f64,
         record_every: Option<usize>,
     ) -> Result<SampleOutcome, Case1967Error> {
+        self.run_samples(cases, kind, &[index], duration_s, record_every)?
+            .pop()
+            .ok_or_else(|| Case1967Error::Numerical("no sample simulated".into()))
+    }
+
+    /// [`Simulation::run_sample`] for up to [`LANES`] samples (`indices`)
+    /// advanced together, one per lane; the outcomes in the order of
+    /// `indices`, each the same as alone.
+    pub fn run_samples(
+        &self,
+        cases: &[&RunCase],
+        kind: SampleKind,
+        indices: &[u32],
+        duration_s: f64,
+        record_every: Option<usize>,
+    ) -> Result<Vec<SampleOutcome>, Case1967Error> {
+        if indices.is_empty() || indices.len() > LANES {
+            return Err(Case1967Error::InvalidSetting {
+                name: "sample indices",
+                reason: format!(
+                    "expected 1 to {LANES} samples advanced together, got {}",
+                    indices.len()
+                ),
+            });
+        }
         let first = one_aircraft_and_scale(cases)?;
         let aircraft = self.data.aircraft(first.aircraft)?;
-        let sample = GustSampleId {
-            kind,
-            aircraft: first.aircraft,
-            scale_ft: scale_ft_key(first.scale_ft)?,
-            index,
-        };
+        let scale_ft = scale_ft_key(first.scale_ft)?;
+        let samples: Vec<GustSampleId> = indices
+            .iter()
+            .map(|&index| GustSampleId {
+                kind,
+                aircraft: first.aircraft,
+                scale_ft,
+                index,
+            })
+            .collect();
         let t_star = self.variants.time_unit_s(aircraft);
         let k0 = aircraft.break_frequency_k0(first.scale_ft);
         let h = self.config.gust_step_asec(k0);
@@ -516,8 +688,17 @@ impl Simulation<'_> {
         };
         let bank = GustFilterBank::new(k0, h)?;
         let mut arms = self.arms(aircraft, cases, grid, record_every.is_some())?;
-        let recording = self.advance(&mut arms, &bank, sample, grid, record_every);
-        Ok(self.outcome(cases, &arms, sample, grid.time_s(grid.steps), &recording))
+        let recording = self.advance(&mut arms, &bank, &samples, grid, record_every)?;
+        let duration_s = grid.time_s(grid.steps);
+        let state_steps = ((arms.coupled.len() + arms.uncoupled.len()) * 6 * grid.steps) as u64;
+        Ok(samples
+            .iter()
+            .enumerate()
+            .map(|(lane, &sample)| SampleOutcome {
+                state_steps,
+                ..self.outcome(cases, &arms, sample, lane, duration_s, &recording)
+            })
+            .collect())
     }
 
     /// The coupled arm of every case and the distinct uncoupled arms (see
@@ -560,21 +741,36 @@ impl Simulation<'_> {
         Ok(arms)
     }
 
-    /// Advances every arm over the grid on the unit gusts of `sample`,
-    /// recording every `record_every`-th step if asked.
+    /// Advances every arm over the grid on the unit gusts of `samples` (one
+    /// per lane; lanes beyond them see no gust and are ignored), recording
+    /// every `record_every`-th step if asked.
     fn advance(
         &self,
         arms: &mut Arms,
         bank: &GustFilterBank,
-        sample: GustSampleId,
+        samples: &[GustSampleId],
         grid: TimeGrid,
         record_every: Option<usize>,
-    ) -> Recording {
+    ) -> Result<Recording, Case1967Error> {
         let mut recording = Recording::default();
-        let mut generator = UnitGustGenerator::new(bank, sample.rng(self.base_seed));
-        let mut start = generator.current();
+        let mut generators = samples
+            .iter()
+            .map(|s| UnitGustGenerator::new(bank, s.rng(self.base_seed)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut start = [UnitGust::default(); LANES];
+        for (s, g) in start.iter_mut().zip(&generators) {
+            *s = g.current();
+        }
         for k in 0..grid.steps {
-            let unit = [start, generator.advance(), generator.advance()];
+            let mut unit = [
+                start,
+                [UnitGust::default(); LANES],
+                [UnitGust::default(); LANES],
+            ];
+            for (l, g) in generators.iter_mut().enumerate() {
+                unit[1][l] = g.advance();
+                unit[2][l] = g.advance();
+            }
             let time_s = grid.time_s(k + 1);
             let plain = time_s > self.config.burn_in_s;
             for arm in arms.all_mut() {
@@ -595,15 +791,17 @@ impl Simulation<'_> {
             }
             start = unit[2];
         }
-        recording
+        Ok(recording)
     }
 
-    /// Every case's pair outcome, and its time history if recorded.
+    /// Every case's pair outcome in `lane`, and its time history if
+    /// recorded.
     fn outcome(
         &self,
         cases: &[&RunCase],
         arms: &Arms,
         sample: GustSampleId,
+        lane: usize,
         duration_s: f64,
         recording: &Recording,
     ) -> SampleOutcome {
@@ -611,8 +809,8 @@ impl Simulation<'_> {
         let mut histories = Vec::new();
         for ((case, c), &u) in cases.iter().zip(&arms.coupled).zip(&arms.uncoupled_of) {
             let u = &arms.uncoupled[u];
-            let coupled_outcome = c.meters.outcome(c.divergence);
-            let mut uncoupled_outcome = u.meters.outcome(u.divergence);
+            let coupled_outcome = c.outcome(lane);
+            let mut uncoupled_outcome = u.outcome(lane);
             with_alpha_of(&mut uncoupled_outcome, &coupled_outcome);
             pairs.push(PairOutcome {
                 case_id: case.id.clone(),
@@ -622,9 +820,13 @@ impl Simulation<'_> {
                 coupled: coupled_outcome,
                 uncoupled: uncoupled_outcome,
             });
-            histories.extend(case_history(case, c, u, recording));
+            histories.extend(case_history(case, c, u, recording, lane));
         }
-        SampleOutcome { pairs, histories }
+        SampleOutcome {
+            pairs,
+            histories,
+            state_steps: 0,
+        }
     }
 
     fn arm(
@@ -653,10 +855,10 @@ impl Simulation<'_> {
             scaling,
             equilibrium,
             kappa,
-            state: equilibrium,
-            meters: Meters::new(circuit, batch_length),
-            divergence: None,
-            history: record.then(ArmHistory::default),
+            state: std::array::from_fn(|k| [equilibrium[k]; LANES]),
+            meters: MeterLanes::new(circuit, batch_length),
+            stopped: std::array::from_fn(|_| None),
+            history: record.then(|| vec![ArmHistory::default(); LANES]),
         })
     }
 }
@@ -683,4 +885,193 @@ pub fn time_history(
         .histories
         .pop()
         .ok_or_else(|| Case1967Error::Numerical("no history recorded".into()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::data::tests::case_data;
+    use crate::data::VariantSet;
+    use crate::program::program_of_runs;
+    use mavpc_numerics::turbulence::rk4_step_sampled;
+
+    /// What the straightforward implementation measures of one arm.
+    #[derive(Debug)]
+    struct Reference {
+        circuit_mean: [f64; N_VAR],
+        circuit_rms: [f64; N_VAR],
+        rms_about_equilibrium: [f64; N_VAR],
+        peak: [f64; N_VAR],
+        divergence_time_s: Option<f64>,
+    }
+
+    impl Reference {
+        /// The same quantities read from an arm outcome of the simulation.
+        fn of(outcome: &ArmOutcome) -> Self {
+            let at = |s: &ResponseSet<f64>| Variable::ALL.map(|v| *s.get(v));
+            Self {
+                circuit_mean: at(&outcome.circuit_mean),
+                circuit_rms: at(&outcome.circuit_rms),
+                rms_about_equilibrium: at(&outcome.rms_about_equilibrium),
+                peak: at(&outcome.peak_deviation),
+                divergence_time_s: outcome.divergence.map(|d| d.time_s),
+            }
+        }
+
+        /// Equal to the bit in the variables `from` on (NaN included).
+        fn same_bits(&self, other: &Self, from: usize) -> bool {
+            let same = |x: &[f64; N_VAR], y: &[f64; N_VAR]| {
+                x[from..]
+                    .iter()
+                    .zip(&y[from..])
+                    .all(|(x, y)| x.to_bits() == y.to_bits())
+            };
+            same(&self.circuit_mean, &other.circuit_mean)
+                && same(&self.circuit_rms, &other.circuit_rms)
+                && same(&self.rms_about_equilibrium, &other.rms_about_equilibrium)
+                && same(&self.peak, &other.peak)
+                && self.divergence_time_s == other.divergence_time_s
+        }
+    }
+
+    /// One arm of one run, one step at a time, with nalgebra's RK4 step on
+    /// the scalar right-hand side and the scalar circuits: the algorithm
+    /// before the lanes, written plainly.
+    fn reference_arm(
+        sim: &Simulation,
+        case: &RunCase,
+        kappa: f64,
+        index: u32,
+        duration_s: f64,
+    ) -> Reference {
+        let aircraft = sim.data.aircraft(case.aircraft).unwrap();
+        let t_star = sim.variants.time_unit_s(aircraft);
+        let k0 = aircraft.break_frequency_k0(case.scale_ft);
+        let h = sim.config.gust_step_asec(k0);
+        let step = 2.0 * h;
+        let bank = GustFilterBank::new(k0, h).unwrap();
+        let model = Eq27Model::new(aircraft, &case.condition, &sim.variants).unwrap();
+        let equilibrium = model.equilibrium().unwrap();
+        let program = &sim.data.program;
+        let scaling = GustScaling::new(
+            aircraft,
+            program,
+            case.scale_ft,
+            case.correlation_rho,
+            sim.variants.pg_level,
+        )
+        .unwrap();
+        let sample = GustSampleId {
+            kind: SampleKind::Replicate,
+            aircraft: case.aircraft,
+            scale_ft: scale_ft_key(case.scale_ft).unwrap(),
+            index,
+        };
+        let mut generator = UnitGustGenerator::new(&bank, sample.rng(sim.base_seed)).unwrap();
+        let circuit =
+            RunningMeanVariance::new(program.averaging_time_s.value / t_star, step).unwrap();
+        let mut circuits = [circuit; N_VAR];
+        let (mut sum_sq, mut peak, mut count) = ([0.0; N_VAR], [0.0; N_VAR], 0u64);
+        let mut x = equilibrium;
+        let mut start = generator.current();
+        let mut divergence_time_s = None;
+        for k in 0..(duration_s / t_star / step).round() as usize {
+            let unit = [start, generator.advance(), generator.advance()];
+            let g = unit.map(|u| scaling.apply(&u));
+            x = rk4_step_sampled(&x, step, |stage, x| {
+                let g = match stage {
+                    Rk4Stage::Start => &g[0],
+                    Rk4Stage::Middle => &g[1],
+                    Rk4Stage::End => &g[2],
+                };
+                model.derivative(x, g, kappa)
+            });
+            let time_s = (k + 1) as f64 * step * t_star;
+            let plain = time_s > sim.config.burn_in_s;
+            count += u64::from(plain);
+            let mut diverged = false;
+            for (i, v) in Variable::ALL.iter().enumerate() {
+                let d = x[v.state_index()] - equilibrium[v.state_index()];
+                circuits[i].update(d);
+                if plain {
+                    sum_sq[i] += d * d;
+                    peak[i] = f64::max(peak[i], d.abs());
+                }
+                let m = circuits[i].mean();
+                let limits = &sim.config.divergence;
+                diverged |= !d.is_finite()
+                    || !m.is_finite()
+                    || d.abs() > limits.max_abs_deviation
+                    || m.abs() > limits.max_abs_running_mean;
+            }
+            if diverged {
+                divergence_time_s = Some(time_s);
+                break;
+            }
+            start = unit[2];
+        }
+        Reference {
+            circuit_mean: circuits.map(|c| c.mean()),
+            circuit_rms: circuits.map(|c| c.rms()),
+            rms_about_equilibrium: sum_sq.map(|s| (s / count as f64).sqrt()),
+            peak,
+            divergence_time_s,
+        }
+    }
+
+    /// Lanes advanced together give, in every lane, the straightforward run
+    /// of that lane's sample to the last bit: for coupled arms, for
+    /// uncoupled arms (whose α is the coupled one's, so only the lateral
+    /// variables are compared), and with lanes stopped at different steps by
+    /// the divergence test.
+    #[test]
+    fn lanes_reproduce_the_straightforward_run() {
+        let data = case_data();
+        let program = program_of_runs(&data);
+        // Aircraft 2 at 500 ft: the first case owns the shared uncoupled
+        // arm, the last (ρ = 1) its own.
+        let cases: Vec<&RunCase> = program
+            .cases
+            .iter()
+            .filter(|c| c.aircraft == 2 && c.scale_ft == 500.0)
+            .collect();
+        assert_eq!(cases.last().unwrap().correlation_rho, 1.0);
+        let (duration_s, indices) = (120.0, [5, 2, 9]);
+        for max_abs_deviation in [50.0, 0.05] {
+            let mut config = SimulationConfig::default();
+            config.divergence.max_abs_deviation = max_abs_deviation;
+            let sim = Simulation {
+                data: &data,
+                variants: VariantSet::default(),
+                config,
+                base_seed: 1967,
+            };
+            let outcomes = sim
+                .run_samples(&cases, SampleKind::Replicate, &indices, duration_s, None)
+                .unwrap();
+            let mut stops = Vec::new();
+            for (outcome, &index) in outcomes.iter().zip(&indices) {
+                for i in [0, cases.len() - 1] {
+                    let (case, pair) = (cases[i], &outcome.pairs[i]);
+                    assert_eq!(pair.case_id, case.id);
+                    for (kappa, arm, from) in [(1.0, &pair.coupled, 0), (0.0, &pair.uncoupled, 1)] {
+                        let reference = reference_arm(&sim, case, kappa, index, duration_s);
+                        let got = Reference::of(arm);
+                        assert!(
+                            got.same_bits(&reference, from),
+                            "{} κ = {kappa}, sample {index}: {got:?} against {reference:?}",
+                            case.id
+                        );
+                        stops.push(reference.divergence_time_s);
+                    }
+                }
+            }
+            if max_abs_deviation < 1.0 {
+                assert!(stops.iter().all(Option::is_some));
+                assert!(stops.windows(2).any(|w| w[0] != w[1]), "{stops:?}");
+            } else {
+                assert!(stops.iter().all(Option::is_none));
+            }
+        }
+    }
 }

@@ -39,6 +39,7 @@ impl Correlator {
     }
 
     /// (n4, n5) from (n1, n2).
+    #[inline]
     pub fn mix(&self, n1: f64, n2: f64) -> (f64, f64) {
         let norm = 1.0 / (1.0 + self.gain_a * self.gain_a).sqrt();
         (

@@ -122,6 +122,93 @@ impl<'f> GustProcess<'f> {
     }
 }
 
+/// [`GustProcess`] for a filter of exactly `N` states, in fixed-size arrays:
+/// the same draws and the same operations in the same order (so the same
+/// sample to the last bit), without the dynamic-size dispatch, for the inner
+/// loop of long simulations.
+#[derive(Debug, Clone)]
+pub struct FixedGustProcess<const N: usize> {
+    transition: [[f64; N]; N],
+    noise_factor: [[f64; N]; N],
+    output: Vec<[f64; N]>,
+    state: [f64; N],
+}
+
+/// y_i = Σ_j a_ij x_j, summed in the order of nalgebra's `gemv` (from the
+/// first column), added to `y` when `accumulate`.
+#[inline(always)]
+fn fixed_gemv<const N: usize>(y: &mut [f64; N], a: &[[f64; N]; N], x: &[f64; N], accumulate: bool) {
+    for (i, yi) in y.iter_mut().enumerate() {
+        let mut sum = if accumulate {
+            *yi + a[i][0] * x[0]
+        } else {
+            a[i][0] * x[0]
+        };
+        for j in 1..N {
+            sum += a[i][j] * x[j];
+        }
+        *yi = sum;
+    }
+}
+
+impl<const N: usize> FixedGustProcess<N> {
+    /// Starts in the stationary distribution, as [`GustProcess::stationary`];
+    /// an error unless the filter has `N` states.
+    pub fn stationary<R: Rng>(
+        filter: &DiscreteShapingFilter,
+        rng: &mut R,
+    ) -> Result<Self, TurbulenceError> {
+        if filter.n_states() != N {
+            return Err(TurbulenceError::InvalidParameter {
+                name: "filter states",
+                reason: format!("expected {N} states, got {}", filter.n_states()),
+            });
+        }
+        let square = |m: &Matrix| std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
+        let mut process = Self {
+            transition: square(&filter.transition),
+            noise_factor: square(&filter.noise_factor),
+            output: (0..filter.output.nrows())
+                .map(|i| std::array::from_fn(|j| filter.output[(i, j)]))
+                .collect(),
+            state: [0.0; N],
+        };
+        let normals = Self::normals(rng);
+        fixed_gemv(
+            &mut process.state,
+            &square(&filter.stationary_factor),
+            &normals,
+            false,
+        );
+        Ok(process)
+    }
+
+    #[inline(always)]
+    fn normals<R: Rng>(rng: &mut R) -> [f64; N] {
+        std::array::from_fn(|_| rng.sample(StandardNormal))
+    }
+
+    /// z ← Φ z + S_Q ξ: one exact step of length h.
+    #[inline]
+    pub fn advance<R: Rng>(&mut self, rng: &mut R) {
+        let normals = Self::normals(rng);
+        let mut next = [0.0; N];
+        fixed_gemv(&mut next, &self.transition, &self.state, false);
+        fixed_gemv(&mut next, &self.noise_factor, &normals, true);
+        self.state = next;
+    }
+
+    /// Output `i`, C_i z (summed from zero in state order, as `tr_dot`).
+    #[inline]
+    pub fn output(&self, i: usize) -> f64 {
+        let mut sum = 0.0;
+        for (c, z) in self.output[i].iter().zip(&self.state) {
+            sum += c * z;
+        }
+        sum
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -218,6 +305,47 @@ mod tests {
     fn overlong_step_is_an_error_not_nan() {
         let f = case_gust_angle_filter(0.13).unwrap();
         assert!(DiscreteShapingFilter::new(&f, 77.0).is_err());
+    }
+
+    #[test]
+    fn fixed_size_process_is_the_dynamic_one_to_the_bit() {
+        for (f, seed) in [
+            (case_gust_angle_filter(0.075).unwrap(), 5),
+            (
+                crate::turbulence::filters::case_roll_gradient_filter(0.13).unwrap(),
+                6,
+            ),
+        ] {
+            let d = DiscreteShapingFilter::new(&f, 0.0173).unwrap();
+            let (mut r1, mut r2) = (
+                ChaCha8Rng::seed_from_u64(seed),
+                ChaCha8Rng::seed_from_u64(seed),
+            );
+            let mut dynamic = GustProcess::stationary(&d, &mut r1);
+            let outputs = |p: &GustProcess, q: &dyn Fn(usize) -> f64| {
+                (0..f.c.nrows()).all(|i| p.output(i).to_bits() == q(i).to_bits())
+            };
+            match d.n_states() {
+                3 => {
+                    let mut fixed = FixedGustProcess::<3>::stationary(&d, &mut r2).unwrap();
+                    for _ in 0..1000 {
+                        assert!(outputs(&dynamic, &|i| fixed.output(i)));
+                        dynamic.advance(&mut r1);
+                        fixed.advance(&mut r2);
+                    }
+                }
+                5 => {
+                    let mut fixed = FixedGustProcess::<5>::stationary(&d, &mut r2).unwrap();
+                    for _ in 0..1000 {
+                        assert!(outputs(&dynamic, &|i| fixed.output(i)));
+                        dynamic.advance(&mut r1);
+                        fixed.advance(&mut r2);
+                    }
+                }
+                n => panic!("unexpected {n} states"),
+            }
+            assert!(FixedGustProcess::<4>::stationary(&d, &mut r2).is_err());
+        }
     }
 
     #[test]

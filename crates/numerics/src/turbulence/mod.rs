@@ -26,9 +26,9 @@ pub mod spectra;
 pub use correlator::Correlator;
 pub use dryden::DrydenTurbulence;
 pub use filters::{case_gust_angle_filter, case_roll_gradient_filter, Section, ShapingFilter};
-pub use generator::{symmetric_square_root, DiscreteShapingFilter, GustProcess};
+pub use generator::{symmetric_square_root, DiscreteShapingFilter, FixedGustProcess, GustProcess};
 pub use running::RunningMeanVariance;
-pub use sampled_rk4::{rk4_step_sampled, Rk4Stage};
+pub use sampled_rk4::{rk4_step_sampled, rk4_step_sampled_lanes, Rk4Stage};
 pub use spectra::{mean_square_1d, IsotropicSpectrum, WavenumberCutoff};
 
 /// Errors of the turbulence module; each message says what was expected.

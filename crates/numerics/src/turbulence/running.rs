@@ -50,9 +50,22 @@ impl RunningMeanVariance {
 
     /// One sample: x̄ ← x̄ + w(x − x̄), then v ← v + w((x − x̄)² − v).
     pub fn update(&mut self, x: f64) {
-        self.mean += self.weight * (x - self.mean);
-        let d = x - self.mean;
-        self.variance += self.weight * (d * d - self.variance);
+        Self::update_parts(self.weight, &mut self.mean, &mut self.variance, x);
+    }
+
+    /// [`RunningMeanVariance::update`] on circuits held elsewhere (e.g. in
+    /// arrays across many runs, for vectorised simulation): the weight
+    /// [`RunningMeanVariance::weight`], the mean and the variance.
+    #[inline(always)]
+    pub fn update_parts(weight: f64, mean: &mut f64, variance: &mut f64, x: f64) {
+        *mean += weight * (x - *mean);
+        let d = x - *mean;
+        *variance += weight * (d * d - *variance);
+    }
+
+    /// The update weight 1 − e^{−Δt/T}.
+    pub fn weight(&self) -> f64 {
+        self.weight
     }
 
     pub fn mean(&self) -> f64 {

@@ -34,10 +34,67 @@ where
     x + (k1 + (k2 + k3) * 2.0 + k4) * (step / 6.0)
 }
 
+/// [`rk4_step_sampled`] for `L` independent systems at once, stored as
+/// structure of arrays (`x[i][l]` is state `i` of system `l`) so that the
+/// compiler can vectorise across systems. Each system sees the same operations
+/// in the same order as [`rk4_step_sampled`], so the result is the same to the
+/// last bit.
+#[inline(always)]
+pub fn rk4_step_sampled_lanes<const N: usize, const L: usize, F>(
+    x: &[[f64; L]; N],
+    step: f64,
+    mut f: F,
+) -> [[f64; L]; N]
+where
+    F: FnMut(Rk4Stage, &[[f64; L]; N]) -> [[f64; L]; N],
+{
+    let half = 0.5 * step;
+    let ahead = |k: &[[f64; L]; N], h: f64| -> [[f64; L]; N] {
+        std::array::from_fn(|i| std::array::from_fn(|l| x[i][l] + k[i][l] * h))
+    };
+    let k1 = f(Rk4Stage::Start, x);
+    let k2 = f(Rk4Stage::Middle, &ahead(&k1, half));
+    let k3 = f(Rk4Stage::Middle, &ahead(&k2, half));
+    let k4 = f(Rk4Stage::End, &ahead(&k3, step));
+    let sixth = step / 6.0;
+    std::array::from_fn(|i| {
+        std::array::from_fn(|l| {
+            x[i][l] + (k1[i][l] + (k2[i][l] + k3[i][l]) * 2.0 + k4[i][l]) * sixth
+        })
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use nalgebra::{SVector, Vector1};
+
+    #[test]
+    fn lanes_are_the_scalar_step_to_the_bit() {
+        // A coupled nonlinear system, different in every lane.
+        let f = |c: f64, stage: Rk4Stage, x: [f64; 2]| {
+            let u = match stage {
+                Rk4Stage::Start => 0.3,
+                Rk4Stage::Middle => -0.7,
+                Rk4Stage::End => 1.1,
+            };
+            [x[1] * c, -x[0] * x[0] * x[1] + u / 3.0]
+        };
+        let coef = [0.5, 1.0, 1.7, -0.2];
+        let start = [[0.1, -0.4, 0.9, 2.0], [1.0, 0.3, -1.3, 0.05]];
+        let lanes = rk4_step_sampled_lanes(&start, 0.37, |stage, x| {
+            let d: [[f64; 2]; 4] = std::array::from_fn(|l| f(coef[l], stage, [x[0][l], x[1][l]]));
+            std::array::from_fn(|i| std::array::from_fn(|l| d[l][i]))
+        });
+        for l in 0..4 {
+            let x = SVector::<f64, 2>::new(start[0][l], start[1][l]);
+            let scalar = rk4_step_sampled(&x, 0.37, |stage, x: &SVector<f64, 2>| {
+                SVector::<f64, 2>::from(f(coef[l], stage, [x[0], x[1]]))
+            });
+            assert_eq!(scalar[0].to_bits(), lanes[0][l].to_bits());
+            assert_eq!(scalar[1].to_bits(), lanes[1][l].to_bits());
+        }
+    }
 
     #[test]
     fn fourth_order_convergence_with_a_sampled_input() {

@@ -31,7 +31,6 @@ use mavpc_case1967::simulate::{
     time_history, ArmOutcome, PairOutcome, Simulation, SimulationConfig, TimeHistory,
 };
 use mavpc_case1967::statistics::{CaseSummary, Measure};
-use mavpc_engine::bench::{BenchCase, Measurement};
 use mavpc_engine::{
     FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
 };
@@ -355,7 +354,7 @@ fn check_params(p: &Case1967RunsParams) -> anyhow::Result<()> {
 
 /// One program configuration per p̂_g level: the first with `replicates`
 /// pairs per case, the others with `comparison_replicates`.
-fn program_configs(p: &Case1967RunsParams, data: &VariantSet) -> Vec<ProgramConfig> {
+pub(crate) fn program_configs(p: &Case1967RunsParams, data: &VariantSet) -> Vec<ProgramConfig> {
     p.pg_levels
         .iter()
         .enumerate()
@@ -1100,59 +1099,4 @@ fn figure_6(data: &CaseData, typical: &RunCase, history: &TimeHistory, t_star: f
         2,
         panels,
     )
-}
-
-/// `mavpc bench`: the whole program of runs (one variant set, the data file's
-/// readings) at the default replicate count, wall time on this machine's
-/// threads, and the widest 95 % interval on η it gives.
-pub fn bench_case() -> BenchCase {
-    BenchCase {
-        name: "case1967_runs: whole program at the default replicates",
-        run: |root| {
-            let path = root.join("data/case1967/aircraft.yaml");
-            let data = CaseData::load(&path)?;
-            let program = program_of_runs(&data);
-            let replicates = Case1967RunsParams::default().replicates;
-            let config = ProgramConfig {
-                replicates,
-                base_seed: Case1967RunsParams::default().seed,
-                variants: data.variants,
-                simulation: SimulationConfig::default(),
-            };
-            let start = std::time::Instant::now();
-            let result = run_program_with_progress(&data, &program.cases, &config, &|| {})?;
-            let seconds = start.elapsed().as_secs_f64();
-            let widest = result
-                .cases
-                .iter()
-                .flat_map(|c| {
-                    Variable::LATERAL_ETA.map(|v| {
-                        c.summary
-                            .eta(Measure::Circuit)
-                            .get(v)
-                            .per_pair
-                            .half_width_95
-                    })
-                })
-                .fold(0.0, f64::max);
-            Ok(vec![
-                Measurement::info(
-                    format!(
-                        "{} cases × {replicates} pairs, {} threads",
-                        program.cases.len(),
-                        rayon::current_num_threads()
-                    ),
-                    (program.cases.len() as u32 * replicates).into(),
-                    "pairs",
-                ),
-                Measurement::at_most("wall time of the program of runs", seconds, "s", 60.0),
-                Measurement::at_most(
-                    "widest 95 % half-width of η (β, φ, r; circuit)",
-                    widest,
-                    "1",
-                    0.01,
-                ),
-            ])
-        },
-    }
 }

@@ -4,13 +4,15 @@
 //! their report assessments.
 
 mod assess;
+mod bench;
 pub mod case1967_model;
 pub mod case1967_runs;
 mod figures;
 
 pub use assess::assess;
+pub use bench::{kernel_bench_case, program_bench_case};
 pub use case1967_model::{Case1967Model, Case1967ModelArtifact};
-pub use case1967_runs::{bench_case, Case1967Runs, Case1967RunsSummary};
+pub use case1967_runs::{Case1967Runs, Case1967RunsSummary};
 
 /// Registers this chapter's step kinds.
 pub fn register(registry: &mut mavpc_engine::Registry) {
