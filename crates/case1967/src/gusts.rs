@@ -215,13 +215,15 @@ impl GustScaling {
     /// [`GustScaling::apply`] in every lane.
     #[inline(always)]
     pub fn apply_lanes(&self, u: &[UnitGust; LANES]) -> GustLanes {
-        let g: [GustInputs; LANES] = std::array::from_fn(|l| self.apply(&u[l]));
-        GustLanes {
-            alpha_g: std::array::from_fn(|l| g[l].alpha_g),
-            alpha_g_rate: std::array::from_fn(|l| g[l].alpha_g_rate),
-            beta_g: std::array::from_fn(|l| g[l].beta_g),
-            p_g: std::array::from_fn(|l| g[l].p_g),
+        let mut lanes = GustLanes::default();
+        for (l, u) in u.iter().enumerate() {
+            let g = self.apply(u);
+            lanes.alpha_g[l] = g.alpha_g;
+            lanes.alpha_g_rate[l] = g.alpha_g_rate;
+            lanes.beta_g[l] = g.beta_g;
+            lanes.p_g[l] = g.p_g;
         }
+        lanes
     }
 }
 

@@ -365,7 +365,12 @@ impl Arm {
         plain: bool,
         criteria: &DivergenceCriteria,
     ) {
-        let gusts = unit.map(|u| self.scaling.apply_lanes(&u));
+        // Not `unit.map`, which the optimiser does not inline here.
+        let gusts = [
+            self.scaling.apply_lanes(&unit[0]),
+            self.scaling.apply_lanes(&unit[1]),
+            self.scaling.apply_lanes(&unit[2]),
+        ];
         let (model, kappa) = (&self.model, self.kappa);
         self.state = rk4_step_sampled_lanes(&self.state, step_asec, |stage, x| {
             let g = match stage {
@@ -375,10 +380,13 @@ impl Arm {
             };
             model.derivative_lanes(x, g, kappa)
         });
-        let deviation: VariableLanes = std::array::from_fn(|i| {
-            let k = Variable::ALL[i].state_index();
-            std::array::from_fn(|l| self.state[k][l] - self.equilibrium[k])
-        });
+        let mut deviation: VariableLanes = [[0.0; LANES]; N_VAR];
+        for (d, v) in deviation.iter_mut().zip(Variable::ALL) {
+            let k = v.state_index();
+            for (d, x) in d.iter_mut().zip(&self.state[k]) {
+                *d = x - self.equilibrium[k];
+            }
+        }
         self.meters.record(&deviation, plain);
         if beyond_criteria(&deviation, &self.meters.mean, criteria) {
             self.stop_divergent(&deviation, time_s, criteria);

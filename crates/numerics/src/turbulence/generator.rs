@@ -185,7 +185,11 @@ impl<const N: usize> FixedGustProcess<N> {
 
     #[inline(always)]
     fn normals<R: Rng>(rng: &mut R) -> [f64; N] {
-        std::array::from_fn(|_| rng.sample(StandardNormal))
+        let mut normals = [0.0; N];
+        for x in normals.iter_mut() {
+            *x = rng.sample(StandardNormal);
+        }
+        normals
     }
 
     /// z ← Φ z + S_Q ξ: one exact step of length h.

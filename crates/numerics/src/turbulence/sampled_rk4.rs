@@ -48,20 +48,30 @@ pub fn rk4_step_sampled_lanes<const N: usize, const L: usize, F>(
 where
     F: FnMut(Rk4Stage, &[[f64; L]; N]) -> [[f64; L]; N],
 {
+    // Plain loops rather than `array::from_fn`, whose closures the
+    // optimiser does not always inline in this inner loop.
     let half = 0.5 * step;
     let ahead = |k: &[[f64; L]; N], h: f64| -> [[f64; L]; N] {
-        std::array::from_fn(|i| std::array::from_fn(|l| x[i][l] + k[i][l] * h))
+        let mut y = *x;
+        for (yi, ki) in y.iter_mut().zip(k) {
+            for (y, k) in yi.iter_mut().zip(ki) {
+                *y += k * h;
+            }
+        }
+        y
     };
     let k1 = f(Rk4Stage::Start, x);
     let k2 = f(Rk4Stage::Middle, &ahead(&k1, half));
     let k3 = f(Rk4Stage::Middle, &ahead(&k2, half));
     let k4 = f(Rk4Stage::End, &ahead(&k3, step));
     let sixth = step / 6.0;
-    std::array::from_fn(|i| {
-        std::array::from_fn(|l| {
-            x[i][l] + (k1[i][l] + (k2[i][l] + k3[i][l]) * 2.0 + k4[i][l]) * sixth
-        })
-    })
+    let mut next = *x;
+    for i in 0..N {
+        for l in 0..L {
+            next[i][l] += (k1[i][l] + (k2[i][l] + k3[i][l]) * 2.0 + k4[i][l]) * sixth;
+        }
+    }
+    next
 }
 
 #[cfg(test)]
