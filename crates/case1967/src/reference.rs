@@ -1,13 +1,14 @@
 //! Deterministic reference values: Table IV (gust RMS values) and the exact
-//! stationary RMS of the uncoupled model from the Lyapunov equation, both
-//! stationary and about Case's 100 s running mean.
+//! RMS of the uncoupled model — stationary and about Case's 100 s running
+//! mean from the Lyapunov equation, and the expected measurements of a
+//! finite run from rest from the Lyapunov differential equation.
 
 use super::data::{AircraftData, PgLevel, ProgramData, VariantSet};
 use super::gusts::{roll_gust_gain, GustFilterBank, GustScaling};
 use super::model::{Eq27Model, FlightCondition};
 use super::response::{ResponseSet, Variable};
 use super::Case1967Error;
-use mavpc_numerics::linsys::{lyapunov, Matrix};
+use mavpc_numerics::linsys::{lyapunov, van_loan, Matrix};
 use serde::{Deserialize, Serialize};
 
 /// Table IV for one aircraft and scale (Case prints L = 500 ft): the gust
@@ -88,73 +89,259 @@ pub struct ReferenceCase {
     pub correlation_rho: f64,
 }
 
-/// Stationary covariance of [aircraft (6) | α_g filter | β_g filter | p̂_g
-/// filter | running-mean states (5)], driven by (n4, n5, n3) with
-/// E[n4 n5] = ρ (the correlator), solved by Lyapunov. α is included: its
-/// stationary RMS is Fig 13's σ_α.
+/// The window of one simulated run: its length and the burn-in after which
+/// the plain statistics start (both in seconds of real time).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RunWindow {
+    pub duration_s: f64,
+    pub burn_in_s: f64,
+}
+
+/// Exact expected measurements of one finite uncoupled run that starts, as
+/// the simulation does, with the aircraft at rest, the gust filters
+/// stationary and Case's circuits at zero.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FiniteRunRms {
+    /// √ of the expected mean square of x − x_eq over (burn-in, end]: what
+    /// the Monte Carlo's `rms_about_equilibrium` estimates.
+    pub after_burn_in: ResponseSet<f64>,
+    /// √ of the expected circuit variance at the end of the run: what the
+    /// Monte Carlo's `circuit_rms` estimates.
+    pub circuit_at_end: ResponseSet<f64>,
+}
+
+/// The uncoupled aircraft with its gust filters and a running mean per
+/// recorded variable, as one linear system ż = A z + B n driven by the unit
+/// white noises (n4, n5, n3): state [aircraft (6) | α_g filter | β_g filter |
+/// p̂_g filter | running means (5)], time in airseconds.
+struct AugmentedUncoupled {
+    a: Matrix,
+    /// B W Bᵀ, with E[n4 n5] = ρ (the correlator).
+    noise: Matrix,
+    /// First and one-past-last index of the filter states.
+    filters: (usize, usize),
+    /// Index of the first running-mean state.
+    running_means: usize,
+    averaging_time_asec: f64,
+    time_unit_s: f64,
+}
+
+impl AugmentedUncoupled {
+    fn new(
+        aircraft: &AircraftData,
+        program: &ProgramData,
+        case: &ReferenceCase,
+        variants: &VariantSet,
+    ) -> Result<Self, Case1967Error> {
+        let model = Eq27Model::new(aircraft, &case.condition, variants)?;
+        let lin = model.uncoupled_linear();
+        let bank = GustFilterBank::new(aircraft.break_frequency_k0(case.scale_ft), 1.0)?;
+        let scaling = GustScaling::new(
+            aircraft,
+            program,
+            case.scale_ft,
+            case.correlation_rho,
+            variants.pg_level,
+        )?;
+        let time_unit_s = variants.time_unit_s(aircraft);
+        let (na, nr) = (bank.angle.n_states(), bank.roll.n_states());
+        let (o_a, o_b, o_p) = (6, 6 + na, 6 + 2 * na);
+        let o_m = o_p + nr;
+        let n = o_m + Variable::ALL.len();
+        let averaging_time_asec = program.averaging_time_s.value / time_unit_s;
+        let mut a = Matrix::zeros(n, n);
+        a.view_mut((0, 0), (6, 6)).copy_from(&lin.a);
+        // Gust inputs g = (α_g, α̇_g, β_g, p̂_g) as outputs of the filter states.
+        let (c_y, c_dy) = (bank.angle.c.row(0), bank.angle.c.row(1));
+        let gust_maps = [
+            (0, o_a, c_y * scaling.sigma_hat),
+            (1, o_a, c_dy * scaling.sigma_hat),
+            (2, o_b, c_y * scaling.sigma_hat),
+            (3, o_p, bank.roll.c.row(0) * scaling.roll_gain),
+        ];
+        for (input, offset, row) in &gust_maps {
+            let block = lin.g.column(*input) * row;
+            let mut target = a.view_mut((0, *offset), (6, row.ncols()));
+            target += block;
+        }
+        a.view_mut((o_a, o_a), (na, na)).copy_from(&bank.angle.a);
+        a.view_mut((o_b, o_b), (na, na)).copy_from(&bank.angle.a);
+        a.view_mut((o_p, o_p), (nr, nr)).copy_from(&bank.roll.a);
+        // Running mean x̄' = (x − x̄)/T for each recorded variable.
+        for (i, v) in Variable::ALL.iter().enumerate() {
+            a[(o_m + i, v.state_index())] = 1.0 / averaging_time_asec;
+            a[(o_m + i, o_m + i)] = -1.0 / averaging_time_asec;
+        }
+        let mut b = Matrix::zeros(n, 3);
+        b.view_mut((o_a, 0), (na, 1)).copy_from(&bank.angle.b);
+        b.view_mut((o_b, 1), (na, 1)).copy_from(&bank.angle.b);
+        b.view_mut((o_p, 2), (nr, 1)).copy_from(&bank.roll.b);
+        let rho = case.correlation_rho;
+        let w = Matrix::from_row_slice(3, 3, &[1.0, rho, 0.0, rho, 1.0, 0.0, 0.0, 0.0, 1.0]);
+        Ok(Self {
+            a,
+            noise: &b * w * b.transpose(),
+            filters: (o_a, o_m),
+            running_means: o_m,
+            averaging_time_asec,
+            time_unit_s,
+        })
+    }
+
+    /// The stationary covariance (Lyapunov).
+    fn stationary(&self) -> Result<Matrix, Case1967Error> {
+        lyapunov(&self.a, &self.noise).map_err(Case1967Error::Numerical)
+    }
+
+    /// The covariance at the start of a run: aircraft at rest and running
+    /// means at zero, the gust filters in their stationary state (the unit
+    /// gust generator draws its first state from the stationary law).
+    fn run_start(&self, stationary: &Matrix) -> Matrix {
+        let (lo, hi) = self.filters;
+        let mut p0 = Matrix::zeros(stationary.nrows(), stationary.ncols());
+        p0.view_mut((lo, lo), (hi - lo, hi - lo))
+            .copy_from(&stationary.view((lo, lo), (hi - lo, hi - lo)));
+        p0
+    }
+
+    /// E[x²] of variable `v`.
+    fn mean_square(p: &Matrix, v: Variable) -> f64 {
+        p[(v.state_index(), v.state_index())]
+    }
+
+    /// E[(x − x̄)²] of variable `v`, x̄ its running mean.
+    fn about_running_mean(&self, p: &Matrix, v: Variable) -> f64 {
+        let (x, m) = (v.state_index(), self.running_means + v.position());
+        p[(x, x)] - 2.0 * p[(x, m)] + p[(m, m)]
+    }
+}
+
+/// Stationary covariance of the [`AugmentedUncoupled`] system, solved by
+/// Lyapunov. α is included: its stationary RMS is Fig 13's σ_α.
 pub fn uncoupled_rms(
     aircraft: &AircraftData,
     program: &ProgramData,
     case: &ReferenceCase,
     variants: &VariantSet,
 ) -> Result<UncoupledRms, Case1967Error> {
-    let model = Eq27Model::new(aircraft, &case.condition, variants)?;
-    let lin = model.uncoupled_linear();
-    let k0 = aircraft.break_frequency_k0(case.scale_ft);
-    let bank = GustFilterBank::new(k0, 1.0)?;
-    let scaling = GustScaling::new(
-        aircraft,
-        program,
-        case.scale_ft,
-        case.correlation_rho,
-        variants.pg_level,
-    )?;
-    let averaging_time_asec = program.averaging_time_s.value / variants.time_unit_s(aircraft);
-
-    let (na, nr) = (bank.angle.n_states(), bank.roll.n_states());
-    let (o_a, o_b, o_p) = (6, 6 + na, 6 + 2 * na);
-    let o_m = o_p + nr;
-    let n = o_m + Variable::ALL.len();
-    let mut a = Matrix::zeros(n, n);
-    a.view_mut((0, 0), (6, 6)).copy_from(&lin.a);
-    // Gust inputs g = (α_g, α̇_g, β_g, p̂_g) as outputs of the filter states.
-    let (c_y, c_dy) = (bank.angle.c.row(0), bank.angle.c.row(1));
-    let gust_maps = [
-        (0, o_a, c_y * scaling.sigma_hat),
-        (1, o_a, c_dy * scaling.sigma_hat),
-        (2, o_b, c_y * scaling.sigma_hat),
-        (3, o_p, bank.roll.c.row(0) * scaling.roll_gain),
-    ];
-    for (input, offset, row) in &gust_maps {
-        let block = lin.g.column(*input) * row;
-        let mut target = a.view_mut((0, *offset), (6, row.ncols()));
-        target += block;
-    }
-    a.view_mut((o_a, o_a), (na, na)).copy_from(&bank.angle.a);
-    a.view_mut((o_b, o_b), (na, na)).copy_from(&bank.angle.a);
-    a.view_mut((o_p, o_p), (nr, nr)).copy_from(&bank.roll.a);
-    // Running mean x̄' = (x − x̄)/T for each recorded variable.
-    for (i, v) in Variable::ALL.iter().enumerate() {
-        a[(o_m + i, v.state_index())] = 1.0 / averaging_time_asec;
-        a[(o_m + i, o_m + i)] = -1.0 / averaging_time_asec;
-    }
-    let mut b = Matrix::zeros(n, 3);
-    b.view_mut((o_a, 0), (na, 1)).copy_from(&bank.angle.b);
-    b.view_mut((o_b, 1), (na, 1)).copy_from(&bank.angle.b);
-    b.view_mut((o_p, 2), (nr, 1)).copy_from(&bank.roll.b);
-    let rho = case.correlation_rho;
-    let w = Matrix::from_row_slice(3, 3, &[1.0, rho, 0.0, rho, 1.0, 0.0, 0.0, 0.0, 1.0]);
-    let p = lyapunov(&a, &(&b * w * b.transpose())).map_err(Case1967Error::Numerical)?;
-    let stationary =
-        ResponseSet::from_fn(|v| p[(v.state_index(), v.state_index())].max(0.0).sqrt());
-    let about_running_mean = ResponseSet::from_fn(|v| {
-        let (x, m) = (v.state_index(), o_m + v.position());
-        (p[(x, x)] - 2.0 * p[(x, m)] + p[(m, m)]).max(0.0).sqrt()
-    });
+    let system = AugmentedUncoupled::new(aircraft, program, case, variants)?;
+    let p = system.stationary()?;
     Ok(UncoupledRms {
-        stationary,
-        about_running_mean,
+        stationary: ResponseSet::from_fn(|v| {
+            AugmentedUncoupled::mean_square(&p, v).max(0.0).sqrt()
+        }),
+        about_running_mean: ResponseSet::from_fn(|v| {
+            system.about_running_mean(&p, v).max(0.0).sqrt()
+        }),
     })
+}
+
+/// Largest covariance step of [`finite_run_rms`] (airseconds): the fastest
+/// uncoupled dynamics are ≈ 0.4 rad/asec, so Simpson's rule on this grid is
+/// exact to far below the Monte Carlo intervals.
+const COVARIANCE_STEP_ASEC: f64 = 0.25;
+
+/// Exact expected measurements of a finite uncoupled run from the
+/// simulation's initial state: the covariance P(t) of the
+/// [`AugmentedUncoupled`] system from [`AugmentedUncoupled::run_start`] by the
+/// Lyapunov differential equation Ṗ = AP + PAᵀ + BWBᵀ, stepped exactly
+/// (Van Loan), then
+/// - the mean square after the burn-in: (1/(t_e − t_b)) ∫_{t_b}^{t_e} E[x²] dt;
+/// - Case's circuit at the end, v' = ((x − x̄)² − v)/T from v(0) = 0:
+///   E[v(t_e)] = (1/T) ∫_0^{t_e} e^{−(t_e − s)/T} E[(x − x̄)²](s) ds,
+///
+/// both by Simpson's rule on the covariance grid. The Monte Carlo updates
+/// its circuit once per RK4 step with weight 1 − e^{−Δt/T}; the continuous
+/// circuit differs from it by O(Δt/T) ≈ 1e-4, negligible.
+pub fn finite_run_rms(
+    aircraft: &AircraftData,
+    program: &ProgramData,
+    case: &ReferenceCase,
+    variants: &VariantSet,
+    window: &RunWindow,
+) -> Result<FiniteRunRms, Case1967Error> {
+    if !(window.burn_in_s >= 0.0 && window.duration_s > window.burn_in_s) {
+        return Err(Case1967Error::Numerical(format!(
+            "run window: expected 0 ≤ burn-in < duration, got burn-in {} s, duration {} s",
+            window.burn_in_s, window.duration_s
+        )));
+    }
+    let system = AugmentedUncoupled::new(aircraft, program, case, variants)?;
+    let p0 = system.run_start(&system.stationary()?);
+    let (t_b, t_e) = (
+        window.burn_in_s / system.time_unit_s,
+        window.duration_s / system.time_unit_s,
+    );
+    let burn_in = covariance_path(&system.a, &system.noise, p0, t_b)?;
+    let start = burn_in.p[burn_in.p.len() - 1].clone();
+    let run = covariance_path(&system.a, &system.noise, start, t_e - t_b)?;
+    let tau = system.averaging_time_asec;
+    let circuit = |v: Variable| {
+        let weighted = |path: &CovariancePath, offset: f64| {
+            simpson(
+                path.step,
+                |k| {
+                    let s = offset + k as f64 * path.step;
+                    (-(t_e - s) / tau).exp() * system.about_running_mean(&path.p[k], v)
+                },
+                path.p.len(),
+            )
+        };
+        (weighted(&burn_in, 0.0) + weighted(&run, t_b)) / tau
+    };
+    Ok(FiniteRunRms {
+        after_burn_in: ResponseSet::from_fn(|v| {
+            let integral = simpson(
+                run.step,
+                |k| AugmentedUncoupled::mean_square(&run.p[k], v),
+                run.p.len(),
+            );
+            (integral / (t_e - t_b)).max(0.0).sqrt()
+        }),
+        circuit_at_end: ResponseSet::from_fn(|v| circuit(v).max(0.0).sqrt()),
+    })
+}
+
+/// The covariance at equally spaced times 0, step, …, an even number of
+/// steps spanning a duration.
+struct CovariancePath {
+    step: f64,
+    p: Vec<Matrix>,
+}
+
+/// P(t) of ż = A z + noise of intensity `noise` from P(0) = `p0` over
+/// `duration` (airseconds): an even number of steps of at most
+/// [`COVARIANCE_STEP_ASEC`], each exact, P ← Φ P Φᵀ + Q_d (Van Loan).
+fn covariance_path(
+    a: &Matrix,
+    noise: &Matrix,
+    p0: Matrix,
+    duration: f64,
+) -> Result<CovariancePath, Case1967Error> {
+    let steps = 2 * (duration / (2.0 * COVARIANCE_STEP_ASEC)).ceil().max(1.0) as usize;
+    let step = duration / steps as f64;
+    let (phi, qd) = van_loan(a, noise, step);
+    let mut p = Vec::with_capacity(steps + 1);
+    p.push(p0);
+    for k in 0..steps {
+        let next = &phi * &p[k] * phi.transpose() + &qd;
+        if next.iter().any(|x| !x.is_finite()) {
+            return Err(Case1967Error::Numerical(
+                "finite-run covariance: non-finite value (unstable uncoupled model?)".into(),
+            ));
+        }
+        p.push(next);
+    }
+    Ok(CovariancePath { step, p })
+}
+
+/// Simpson's rule ∫ f over `points` (odd) equally spaced samples f(k), step `h`.
+fn simpson(h: f64, f: impl Fn(usize) -> f64, points: usize) -> f64 {
+    let n = points - 1;
+    let inner: f64 = (1..n)
+        .map(|k| if k % 2 == 1 { 4.0 } else { 2.0 } * f(k))
+        .sum();
+    h / 3.0 * (f(0) + inner + f(n))
 }
 
 #[cfg(test)]
@@ -317,6 +504,68 @@ mod tests {
                 (0.009527, 0.009143),
             ],
         );
+    }
+
+    #[test]
+    fn covariance_path_and_simpson_against_the_first_order_closed_form() {
+        // ẋ = −a x + w, intensity q, from P(0) = 0: P(t) = q(1 − e^{−2at})/(2a),
+        // whose mean over [t_b, t_e] has a closed form.
+        let (a, q, t_b, t_e) = (0.05, 0.3, 40.0, 130.0);
+        let am = Matrix::from_element(1, 1, -a);
+        let qm = Matrix::from_element(1, 1, q);
+        let burn = covariance_path(&am, &qm, Matrix::zeros(1, 1), t_b).unwrap();
+        let run = covariance_path(&am, &qm, burn.p[burn.p.len() - 1].clone(), t_e - t_b).unwrap();
+        let mean = simpson(run.step, |k| run.p[k][(0, 0)], run.p.len()) / (t_e - t_b);
+        let exact = q / (2.0 * a)
+            * (1.0 - ((-2.0 * a * t_b).exp() - (-2.0 * a * t_e).exp()) / (2.0 * a * (t_e - t_b)));
+        assert!((mean / exact - 1.0).abs() < 1e-10, "{mean} vs {exact}");
+    }
+
+    #[test]
+    fn finite_run_tends_to_the_stationary_values_for_long_runs() {
+        // Aircraft 2's slowest mode is ≈ 15 s: a 20 000 s run after a
+        // 2 000 s burn-in is stationary to < 0.1 %, its circuit too; Aircraft
+        // 1's 400 s run from rest is not (its spiral mode is ≈ 360 s).
+        let data = case_data();
+        let case = ReferenceCase {
+            scale_ft: 500.0,
+            condition: FlightCondition {
+                frequency_ratio_nu: 2.0,
+                roll_stiffness_clphi: 0.0,
+                equilibrium_sideslip_rad: 0.0,
+            },
+            correlation_rho: 0.0,
+        };
+        let variants = VariantSet::default();
+        let long = RunWindow {
+            duration_s: 20_000.0,
+            burn_in_s: 2_000.0,
+        };
+        let a2 = data.aircraft(2).unwrap();
+        let exact = uncoupled_rms(a2, &data.program, &case, &variants).unwrap();
+        let finite = finite_run_rms(a2, &data.program, &case, &variants, &long).unwrap();
+        for v in Variable::ALL {
+            let (s, f) = (exact.stationary.get(v), finite.after_burn_in.get(v));
+            assert!((f / s - 1.0).abs() < 1e-3, "{v:?}: {f} vs {s}");
+            let (s, f) = (
+                exact.about_running_mean.get(v),
+                finite.circuit_at_end.get(v),
+            );
+            assert!((f / s - 1.0).abs() < 1e-3, "{v:?}: circuit {f} vs {s}");
+        }
+        let a1 = data.aircraft(1).unwrap();
+        let window = RunWindow {
+            duration_s: data.program.run_length_s.value,
+            burn_in_s: 100.0,
+        };
+        let exact = uncoupled_rms(a1, &data.program, &case, &variants).unwrap();
+        let finite = finite_run_rms(a1, &data.program, &case, &variants, &window).unwrap();
+        assert!(finite.after_burn_in.phi < 0.95 * exact.stationary.phi);
+        let bad = RunWindow {
+            duration_s: 10.0,
+            burn_in_s: 20.0,
+        };
+        assert!(finite_run_rms(a1, &data.program, &case, &variants, &bad).is_err());
     }
 
     #[test]

@@ -5,10 +5,10 @@ use super::data::tests::case_data;
 use super::data::{CaseData, DerivativeReading, PgLevel, VariantSet};
 use super::gusts::SampleKind;
 use super::program::{program_of_runs, RunCase};
-use super::reference::{uncoupled_rms, ReferenceCase};
-use super::response::Variable;
+use super::reference::{finite_run_rms, uncoupled_rms, ReferenceCase, RunWindow};
+use super::response::{ResponseSet, Variable};
 use super::runs::{run_extra_length, run_program, ProgramConfig};
-use super::simulate::{time_history, Simulation, SimulationConfig};
+use super::simulate::{time_history, ArmOutcome, Simulation, SimulationConfig};
 use mavpc_numerics::statistics::MeanInterval;
 
 fn case(data: &CaseData, id: &str) -> RunCase {
@@ -25,76 +25,90 @@ fn config(replicates: u32, variants: VariantSet) -> ProgramConfig {
     }
 }
 
-/// Uncoupled arm: replicate mean of the mean square about equilibrium
-/// against the Lyapunov variance (within 3.5 standard errors), and Case's
-/// circuit variance against the high-passed variance times 1 − e^{−t/T}
-/// (the circuit starts from zero), within 3.5 s.e. plus 1 %.
-fn check_uncoupled_against_lyapunov(id: &str, variants: VariantSet, replicates: u32) {
+/// Uncoupled arm against the exact expectation of the same finite run from
+/// the same initial state (aircraft at rest, filters stationary, circuits at
+/// zero): the replicate mean of the mean square about equilibrium after the
+/// burn-in, and of Case's circuit variance at the end, each within 3.5
+/// standard errors. Returns, per variable, the stationary (Lyapunov) mean
+/// square's distance from the Monte Carlo mean in standard errors.
+fn check_uncoupled_against_finite_run(
+    id: &str,
+    variants: VariantSet,
+    replicates: u32,
+) -> Vec<(Variable, f64)> {
     let data = case_data();
     let c = case(&data, id);
-    let result = run_program(
-        &data,
-        std::slice::from_ref(&c),
-        &config(replicates, variants),
-    )
-    .unwrap();
+    let config = config(replicates, variants);
+    let result = run_program(&data, std::slice::from_ref(&c), &config).unwrap();
     let pairs = &result.cases[0].pairs;
     let aircraft = data.aircraft(c.aircraft).unwrap();
-    let exact = uncoupled_rms(
-        aircraft,
-        &data.program,
-        &ReferenceCase {
-            scale_ft: c.scale_ft,
-            condition: c.condition,
-            correlation_rho: c.correlation_rho,
-        },
-        &variants,
-    )
-    .unwrap();
-    let start_weight =
-        1.0 - (-data.program.run_length_s.value / data.program.averaging_time_s.value).exp();
-    for v in Variable::ALL {
+    let reference = ReferenceCase {
+        scale_ft: c.scale_ft,
+        condition: c.condition,
+        correlation_rho: c.correlation_rho,
+    };
+    let window = RunWindow {
+        duration_s: data.program.run_length_s.value,
+        burn_in_s: config.simulation.burn_in_s,
+    };
+    let exact = finite_run_rms(aircraft, &data.program, &reference, &variants, &window).unwrap();
+    let stationary = uncoupled_rms(aircraft, &data.program, &reference, &variants).unwrap();
+    let mean_square = |rms: fn(&ArmOutcome) -> &ResponseSet<f64>, v: Variable| {
         let ms = MeanInterval::of(
             &pairs
                 .iter()
-                .map(|p| p.uncoupled.rms_about_equilibrium.get(v).powi(2))
+                .map(|p| rms(&p.uncoupled).get(v).powi(2))
                 .collect::<Vec<_>>(),
         );
-        let target = exact.stationary.get(v).powi(2);
-        let se = ms.sd / (ms.n as f64).sqrt();
-        assert!(
-            (ms.mean - target).abs() < 3.5 * se,
-            "{id} {v:?}: MC {} ± {se} vs exact {target}",
-            ms.mean
-        );
-        let circuit = MeanInterval::of(
-            &pairs
-                .iter()
-                .map(|p| p.uncoupled.circuit_rms.get(v).powi(2))
-                .collect::<Vec<_>>(),
-        );
-        let target = exact.about_running_mean.get(v).powi(2) * start_weight;
-        let se = circuit.sd / (circuit.n as f64).sqrt();
-        assert!(
-            (circuit.mean - target).abs() < 3.5 * se + 0.01 * target,
-            "{id} {v:?}: circuit {} ± {se} vs {target}",
-            circuit.mean
-        );
-    }
+        (ms.mean, ms.sd / (ms.n as f64).sqrt())
+    };
+    Variable::ALL
+        .iter()
+        .map(|&v| {
+            let (ms, se) = mean_square(|a| &a.rms_about_equilibrium, v);
+            let target = exact.after_burn_in.get(v).powi(2);
+            assert!(
+                (ms - target).abs() < 3.5 * se,
+                "{id} {v:?}: MC {ms} ± {se} vs exact finite run {target}"
+            );
+            let (circuit, se_c) = mean_square(|a| &a.circuit_rms, v);
+            let target_c = exact.circuit_at_end.get(v).powi(2);
+            assert!(
+                (circuit - target_c).abs() < 3.5 * se_c,
+                "{id} {v:?}: circuit {circuit} ± {se_c} vs exact finite run {target_c}"
+            );
+            (v, (stationary.stationary.get(v).powi(2) - ms).abs() / se)
+        })
+        .collect()
 }
 
 #[test]
-fn uncoupled_monte_carlo_rms_matches_lyapunov() {
-    check_uncoupled_against_lyapunov(
+fn uncoupled_monte_carlo_matches_the_exact_finite_run() {
+    // Both aircraft at both shorter scales, and the Table IV level with
+    // roll stiffness.
+    for id in [
+        "a1_l500_nu2.00_rho0.00_clphi0.00_beta0_0.00",
+        "a1_l1000_nu2.00_rho0.00_clphi0.00_beta0_0.00",
         "a2_l500_nu2.00_rho0.00_clphi0.00_beta0_0.00",
-        VariantSet::default(),
-        24,
-    );
+        "a2_l1000_nu2.00_rho0.00_clphi0.00_beta0_0.00",
+    ] {
+        let distance = check_uncoupled_against_finite_run(id, VariantSet::default(), 96);
+        if id.starts_with("a1_l1000") {
+            // The stationary value is not what a 400 s run from rest
+            // measures: Aircraft 1's spiral mode (≈ 360 s) has not settled.
+            let phi = distance.iter().find(|(v, _)| *v == Variable::Phi).unwrap();
+            assert!(phi.1 > 3.5, "{id}: stationary φ only {} s.e. away", phi.1);
+        }
+    }
     let table_iv = VariantSet {
         pg_level: PgLevel::TableIv,
         ..VariantSet::default()
     };
-    check_uncoupled_against_lyapunov("a1_l500_nu2.76_rho0.00_clphi-0.05_beta0_0.00", table_iv, 24);
+    check_uncoupled_against_finite_run(
+        "a1_l500_nu2.76_rho0.00_clphi-0.05_beta0_0.00",
+        table_iv,
+        24,
+    );
 }
 
 #[test]

@@ -13,7 +13,8 @@ use crate::case1967_model::{
     FIG_1, FIG_2, FILTER_RMS, LATERAL_QUARTIC, LATERAL_ROOTS, TABLE_1, TABLE_2, TABLE_3, TABLE_4,
 };
 use crate::case1967_runs::{
-    CLAIMS, ETA, ETA_FIGURES, EXTRA_LENGTH, FIG_13, FIG_14, FIG_4, FIG_5, FIG_6,
+    UncoupledCheckRow, CLAIMS, ETA, ETA_FIGURES, EXTRA_LENGTH, FIG_13, FIG_14, FIG_4, FIG_5, FIG_6,
+    UNCOUPLED_CHECK,
 };
 use mavpc_case1967::data::serde_name;
 use mavpc_case1967::statistics::Measure;
@@ -261,8 +262,56 @@ fn filter_rms(ctx: &Context, entry: &PublishedEntry) -> Assessment {
         .deviation("Case evaluated these integrals with tables (his Reference 11, not available) from filter constants printed to two or three figures; our quadrature of the same filters differs by at most 0.5 % (σ_s²/σ̂² 0.985 against his 0.98; RMS(p̂_g) 6.924 against 6.94). The alternatives that would move these figures (lag at 50 k0 or 200 k0: σ_s² = 0.971 or 0.993; a single 40 k0 pole: RMS(p̂_g) = 11.3) are far off, so the filters are confirmed.")
 }
 
+/// The uncoupled Monte Carlo against the exact RMS: how many (case,
+/// variable) rows hold the exact value inside the Monte Carlo interval, for
+/// the finite run and for the stationary value, and the case that shows why.
+fn uncoupled_check(ctx: &Context) -> Option<String> {
+    let rows: Vec<UncoupledCheckRow> = ctx.rows(&UNCOUPLED_CHECK);
+    if rows.is_empty() {
+        return None;
+    }
+    let inside = |r: &&UncoupledCheckRow, x: f64| r.mc_ci95_low <= x && x <= r.mc_ci95_high;
+    let count = |f: &dyn Fn(&&UncoupledCheckRow) -> bool| rows.iter().filter(f).count();
+    let finite = count(&|r| r.finite_run_within_ci95 == "yes");
+    let circuit = count(&|r| r.circuit_within_ci95 == "yes");
+    let stationary = count(&|r| inside(r, r.exact_stationary_rms));
+    let example = rows
+        .iter()
+        .filter(|r| r.variable == "phi" && r.case_id.starts_with("a1_l1000"))
+        .map(|r| {
+            format!(
+                " Aircraft 1, L = 1000 ft, φ ({}): Monte Carlo {} [{}, {}], exact finite run {}, stationary {}.",
+                r.variants,
+                format_significant(r.mc_rms_about_equilibrium, 3),
+                format_significant(r.mc_ci95_low, 3),
+                format_significant(r.mc_ci95_high, 3),
+                format_significant(r.exact_finite_run_rms, 3),
+                format_significant(r.exact_stationary_rms, 3),
+            )
+        })
+        .next()
+        .unwrap_or_default();
+    Some(format!(
+        "Uncoupled Monte Carlo against exact values (case1967_uncoupled_check, {n} case × variable rows; evidence: independent — \
+simulation against the Lyapunov differential equation): the exact expectation of the same finite run from the same initial \
+state (aircraft at rest, gust filters stationary, circuits from zero) lies inside the 95 % interval in {finite} of {n} rows for \
+the mean square after the burn-in and in {circuit} of {n} for Case's circuit at the end of the run; the stationary Lyapunov value \
+only in {stationary} of {n}. The runs start from rest and Aircraft 1's spiral mode (≈ 360 s) does not settle within a 400 s run, so \
+its φ and r stay below their stationary RMS: a bias of the finite run, not of the simulation.{example}",
+        n = rows.len()
+    ))
+}
+
 fn findings(ctx: &Context) -> Assessment {
-    let mut a = Assessment::new(&[CLAIMS.id(), ETA.id(), EXTRA_LENGTH.id()]);
+    let mut a = Assessment::new(&[
+        CLAIMS.id(),
+        ETA.id(),
+        EXTRA_LENGTH.id(),
+        UNCOUPLED_CHECK.id(),
+    ]);
+    if let Some(note) = uncoupled_check(ctx) {
+        a = a.note(note);
+    }
     let rows = ctx.rows(&CLAIMS);
     let primary = rows.first().map(|r| r.variants.as_str());
     for row in rows

@@ -21,7 +21,7 @@ use mavpc_case1967::data::{
     serde_name, CaseData, DerivativeReading, PgLevel, SideForceTrim, TimeUnitReading, VariantSet,
 };
 use mavpc_case1967::program::{program_of_runs, Program, RunCase};
-use mavpc_case1967::reference::{uncoupled_rms, ReferenceCase};
+use mavpc_case1967::reference::{finite_run_rms, uncoupled_rms, ReferenceCase, RunWindow};
 use mavpc_case1967::response::{ResponseSet, Variable};
 use mavpc_case1967::runs::{
     program_samples, run_extra_length, run_program_with_progress, CaseResult, ExtraLengthResult,
@@ -224,7 +224,9 @@ pub struct ClaimVerdictRow {
     pub verdict: Verdict,
 }
 
-/// One case and variable of the uncoupled check (model units).
+/// One case and variable of the uncoupled check (model units): each Monte
+/// Carlo measure with its 95 % interval against the exact expectation of the
+/// same finite run from the same initial state, and the stationary values.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct UncoupledCheckRow {
     pub variants: String,
@@ -233,9 +235,18 @@ pub struct UncoupledCheckRow {
     pub mc_rms_about_equilibrium: f64,
     pub mc_ci95_low: f64,
     pub mc_ci95_high: f64,
+    pub exact_finite_run_rms: f64,
+    /// `yes` when exact_finite_run_rms lies in the interval.
+    pub finite_run_within_ci95: String,
     pub exact_stationary_rms: f64,
     pub mc_circuit_rms: f64,
-    pub exact_circuit_rms: f64,
+    pub mc_circuit_ci95_low: f64,
+    pub mc_circuit_ci95_high: f64,
+    pub exact_finite_run_circuit_rms: f64,
+    /// `yes` when exact_finite_run_circuit_rms lies in the interval.
+    pub circuit_within_ci95: String,
+    /// The stationary RMS about the running mean (a circuit started long before).
+    pub exact_stationary_circuit_rms: f64,
 }
 
 /// One variable of the extra-length run of one variant set (model units).
@@ -265,7 +276,7 @@ const ROLL_RATE_RUN: (u8, f64, f64) = (2, 500.0, 2.0);
 impl Step for Case1967Runs {
     type Params = Case1967RunsParams;
     const KIND: &'static str = "case1967_runs";
-    const VERSION: u32 = 2;
+    const VERSION: u32 = 3;
     const SUMMARY: &'static str =
         "Case (1967) program of runs as a replicated Monte Carlo: η with intervals, claims S1–S9, Figs 4–14";
 
@@ -285,7 +296,9 @@ impl Step for Case1967Runs {
             CLAIMS.output(
                 "the report's claims S1–S9: claim, measured value, verdict, per variant set and measure",
             ),
-            UNCOUPLED_CHECK.output("uncoupled Monte Carlo RMS against the exact (Lyapunov) values"),
+            UNCOUPLED_CHECK.output(
+                "uncoupled Monte Carlo RMS against the exact RMS of the same finite run (and the stationary values)",
+            ),
             EXTRA_LENGTH.output("the extra-length run: divergence, batch-means η, peaks"),
             FIG_4.output("time histories of a typical coupled run"),
             FIG_5.output("coupled and uncoupled roll rate, A2, L = 500 ft, ν = 2.0"),
@@ -562,78 +575,94 @@ fn claims_table(results: &[ProgramResult], extra: &[ExtraLengthResult], note: &s
     .note("Judging rules: significant means outside the 95 % interval; differences within one aircraft and scale are paired (same gust samples), others Welch intervals. A trend is supported when the claimed sign is significant in at least half of the comparisons and the opposite sign in none, not supported when the opposite sign is significant more often, inconclusive otherwise. Case ran one pair per case; his single-pair values compare with the single-pair spread (eta_single_pair_sd, eta_max in case1967_eta).")
 }
 
-/// The uncoupled arms against the exact Lyapunov RMS, for every case without
-/// correlation or equilibrium sideslip (whose uncoupled arms are shared).
+/// The uncoupled arms against the exact finite-run and stationary RMS, for
+/// every case without correlation or equilibrium sideslip (whose uncoupled
+/// arms are shared).
 fn uncoupled_check_table(
     data: &CaseData,
     results: &[ProgramResult],
     note: &str,
 ) -> anyhow::Result<Table> {
-    let weight =
-        1.0 - (-data.program.run_length_s.value / data.program.averaging_time_s.value).exp();
     let mut rows = Vec::new();
     for r in results {
         for c in r.cases.iter().filter(|c| {
             c.case.correlation_rho == 0.0 && c.case.condition.equilibrium_sideslip_rad == 0.0
         }) {
-            rows.extend(uncoupled_check_rows(data, r, c, weight)?);
+            rows.extend(uncoupled_check_rows(data, r, c)?);
         }
     }
     Ok(UNCOUPLED_CHECK.table(
-        "Case (1967) uncoupled runs against the exact (Lyapunov) RMS: Monte Carlo mean with its 95 % interval",
+        "Case (1967) uncoupled runs against the exact RMS of the same finite run: Monte Carlo mean with its 95 % interval",
         &rows,
     )
     .with_all_precision(Precision::Significant(4))
     .with_precision("variants", Precision::Plain)
+    .with_precision("finite_run_within_ci95", Precision::Plain)
+    .with_precision("circuit_within_ci95", Precision::Plain)
     .note(note)
-    .note("Model units (rad; p̂ = p t*, r̂ = r t*). mc_rms_about_equilibrium: √ of the mean over pairs of the mean square about equilibrium after the burn-in (unbiased for the stationary variance), its interval from the interval of the mean square. α is the coupled arm's (the short period has no lateral terms).")
+    .note("Model units (rad; p̂ = p t*, r̂ = r t*). mc_rms_about_equilibrium: √ of the mean over pairs of the mean square about equilibrium after the burn-in; mc_circuit_rms: √ of the mean over pairs of Case's circuit variance at the end of the run; intervals: √ of the 95 % t-interval of the mean square. α is the coupled arm's (the short period has no lateral terms).")
     .note(format!(
-        "exact_circuit_rms: the exact RMS about the running mean times √(1 − e^(−t/T)) = {:.4}, because Case's circuit starts from zero; approximate for responses slower than T.",
-        weight.sqrt()
+        "exact_finite_run_*: the expectation of the same measurement on the same run — aircraft at rest at t = 0, gust filters stationary, circuits from zero — from the Lyapunov differential equation of the uncoupled model with its gust filters and running means, over the run ({} s, burn-in {} s). exact_stationary_*: the stationary Lyapunov values, which a run from rest does not reach when a mode is slow against the run (Aircraft 1's spiral, ≈ 360 s).",
+        data.program.run_length_s.value,
+        SimulationConfig::default().burn_in_s
     )))
 }
 
-/// The uncoupled check of case `c` of variant set `r`, one row per variable;
-/// `weight` is the circuit's start-up factor 1 − e^(−t/T).
+/// `yes` when `x` lies in `interval`.
+fn within(x: f64, interval: (f64, f64)) -> String {
+    yes_no(interval.0 <= x && x <= interval.1)
+}
+
+/// The uncoupled check of case `c` of variant set `r`, one row per variable.
 fn uncoupled_check_rows(
     data: &CaseData,
     r: &ProgramResult,
     c: &CaseResult,
-    weight: f64,
 ) -> anyhow::Result<Vec<UncoupledCheckRow>> {
-    let exact = uncoupled_rms(
-        data.aircraft(c.case.aircraft)?,
-        &data.program,
-        &ReferenceCase {
-            scale_ft: c.case.scale_ft,
-            condition: c.case.condition,
-            correlation_rho: 0.0,
-        },
-        &r.variants,
-    )?;
-    let mean_square = |v: Variable, rms: fn(&ArmOutcome) -> &ResponseSet<f64>| {
-        MeanInterval::of(
+    let aircraft = data.aircraft(c.case.aircraft)?;
+    let reference = ReferenceCase {
+        scale_ft: c.case.scale_ft,
+        condition: c.case.condition,
+        correlation_rho: 0.0,
+    };
+    let window = RunWindow {
+        duration_s: r.run_length_s,
+        burn_in_s: SimulationConfig::default().burn_in_s,
+    };
+    let exact = uncoupled_rms(aircraft, &data.program, &reference, &r.variants)?;
+    let finite = finite_run_rms(aircraft, &data.program, &reference, &r.variants, &window)?;
+    // √ of the mean over pairs of a mean square, and of its interval.
+    let rms_interval = |v: Variable, rms: fn(&ArmOutcome) -> &ResponseSet<f64>| {
+        let m = MeanInterval::of(
             &c.pairs
                 .iter()
                 .map(|p| rms(arm(p, v)).get(v).powi(2))
                 .collect::<Vec<_>>(),
-        )
+        );
+        (m.mean.sqrt(), (m.lower().max(0.0).sqrt(), m.upper().sqrt()))
     };
     Ok(Variable::ALL
         .iter()
         .map(|&v| {
-            let square = mean_square(v, |a| &a.rms_about_equilibrium);
-            let circuit = mean_square(v, |a| &a.circuit_rms);
+            let (mc, ci) = rms_interval(v, |a| &a.rms_about_equilibrium);
+            let (circuit, circuit_ci) = rms_interval(v, |a| &a.circuit_rms);
+            let (run, run_circuit) = (*finite.after_burn_in.get(v), *finite.circuit_at_end.get(v));
             UncoupledCheckRow {
                 variants: r.variants_label.clone(),
                 case_id: c.case.id.clone(),
                 variable: v.name().into(),
-                mc_rms_about_equilibrium: square.mean.sqrt(),
-                mc_ci95_low: square.lower().max(0.0).sqrt(),
-                mc_ci95_high: square.upper().sqrt(),
+                mc_rms_about_equilibrium: mc,
+                mc_ci95_low: ci.0,
+                mc_ci95_high: ci.1,
+                exact_finite_run_rms: run,
+                finite_run_within_ci95: within(run, ci),
                 exact_stationary_rms: *exact.stationary.get(v),
-                mc_circuit_rms: circuit.mean.sqrt(),
-                exact_circuit_rms: exact.about_running_mean.get(v) * weight.sqrt(),
+                mc_circuit_rms: circuit,
+                mc_circuit_ci95_low: circuit_ci.0,
+                mc_circuit_ci95_high: circuit_ci.1,
+                exact_finite_run_circuit_rms: run_circuit,
+                circuit_within_ci95: within(run_circuit, circuit_ci),
+                exact_stationary_circuit_rms: *exact.about_running_mean.get(v),
             }
         })
         .collect())
