@@ -23,6 +23,7 @@
 //! - [`simulate`]: exact (matrix-exponential) time simulation.
 //! - [`statistics`]: mean, variance, skewness, kurtosis, joint moments.
 //! - [`density`]: surrogate sampling, kernel and moment-based pdfs.
+//! - [`germ_sets`]: exact probabilities of events as sets of germ values.
 //! - [`monte_carlo`]: Monte Carlo and Gauss-quadrature references.
 //! - [`convergence`]: energy per order, the Fig 6-11/6-12 modal quantity,
 //!   moment errors against a reference.
@@ -36,6 +37,7 @@ pub mod convergence;
 pub mod density;
 pub mod family;
 pub mod galerkin;
+pub mod germ_sets;
 pub mod initial;
 pub mod modes;
 pub mod monte_carlo;

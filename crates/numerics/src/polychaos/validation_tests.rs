@@ -820,3 +820,94 @@ fn expansion_and_all_eq_6_41_simulations_take_well_under_two_seconds() {
     }
     assert!(start.elapsed().as_secs_f64() < 2.0, "{:?}", start.elapsed());
 }
+
+/// u of Eq 6-40 (standard parameter, order 5) from the random initial state
+/// u(0) = 2 + 0.5ξ (the other states as Eq 6-41), over 0–60 s: its PC
+/// coefficients and moments at every time.
+fn random_start_u(
+    dt_s: f64,
+    horizon_s: f64,
+) -> (
+    ExpandedSystem,
+    Vector,
+    TimeGrid,
+    Vec<Vec<f64>>,
+    Vec<StateMoments>,
+) {
+    let sys = expanded(STANDARD, 5, Normalization::Monic);
+    let x0 = initial::from_mean_std(&sys.basis, &EQ_6_41_X0, &[0.5, 0.0, 0.0, 0.0]).unwrap();
+    let grid = TimeGrid::to_horizon(dt_s, horizon_s).unwrap();
+    let traj = simulate_expanded(&sys, &x0, &grid, &InputHistory::Zero).unwrap();
+    let u: Vec<Vec<f64>> = (0..=grid.n_steps)
+        .map(|k| traj.state_coefficients(k, 0).to_vec())
+        .collect();
+    let moments = u
+        .iter()
+        .map(|c| statistics::moments(&sys.basis, c).unwrap())
+        .collect();
+    (sys, x0, grid, u, moments)
+}
+
+#[test]
+fn surrogate_runs_leave_the_3_sigma_bounds_as_often_as_the_exact_germ_set_says() {
+    use super::germ_sets::{
+        expected_fraction_outside_band, paths_outside_band, probability_outside_band,
+        surrogate_path,
+    };
+    use crate::probability::wilson_interval;
+    let (sys, x0, grid, u, moments) = random_start_u(0.1, 60.0);
+    let n = 4000;
+    let germ = sample_germ(Family::Hermite, n, 52).unwrap();
+    let surrogate = |xi: f64| surrogate_path(&sys.basis, &u, xi);
+    let paths: Vec<Vec<f64>> = germ.iter().map(|&xi| surrogate(xi)).collect();
+    let (outside, fraction) = paths_outside_band(&paths, &moments, 3.0);
+    let normal = Family::Hermite.distribution();
+    let exact = probability_outside_band(normal, surrogate, &moments, 3.0, 800).unwrap();
+    // 99.9 % Wilson interval of the count against the exact probability.
+    let ci = wilson_interval(outside as u64, n as u64, 3.29);
+    assert!(
+        ci.lower <= exact.probability && exact.probability <= ci.upper,
+        "surrogate: {outside}/{n} outside, interval [{}, {}], exact {}",
+        ci.lower,
+        ci.upper,
+        exact.probability
+    );
+    // Not Gaussian: at one time a Gaussian leaves ±3σ with 0.27 %; over the
+    // window the surrogate's per-sample share is the germ integral.
+    let expected = expected_fraction_outside_band(normal, surrogate, &moments, 3.0, 4000);
+    assert!(
+        (fraction - expected).abs() < 0.25 * expected + 2e-4,
+        "share of samples outside {fraction} vs expected {expected}"
+    );
+    // The frozen model from the same x(0, ξ) is not what the bounds describe:
+    // counted against them (the old Fig 5-2) it leaves them far more often
+    // than the surrogate's exact probability allows.
+    let model = eq_6_40(&PRINTED);
+    let frozen = |xi: f64| {
+        let phi = sys.basis.evaluate(xi);
+        let terms = sys.n_terms();
+        let mut x = Vector::from_fn(4, |i, _| {
+            (0..terms).map(|k| x0[i * terms + k] * phi[k]).sum()
+        });
+        let step = crate::linsys::expm(&(model.a_at(STANDARD.value(xi)) * grid.dt_s));
+        let mut path = vec![x[0]];
+        for _ in 0..grid.n_steps {
+            x = &step * &x;
+            path.push(x[0]);
+        }
+        path
+    };
+    let frozen_paths: Vec<Vec<f64>> = germ.iter().map(|&xi| frozen(xi)).collect();
+    let (frozen_outside, _) = paths_outside_band(&frozen_paths, &moments, 3.0);
+    let frozen_ci = wilson_interval(frozen_outside as u64, n as u64, 3.29);
+    assert!(
+        frozen_ci.lower > exact.probability,
+        "frozen: {frozen_outside}/{n} outside, interval [{}, {}], surrogate exact {}",
+        frozen_ci.lower,
+        frozen_ci.upper,
+        exact.probability
+    );
+    let frozen_exact = probability_outside_band(normal, frozen, &moments, 3.0, 800).unwrap();
+    let ci = wilson_interval(frozen_outside as u64, n as u64, 3.29);
+    assert!(ci.lower <= frozen_exact.probability && frozen_exact.probability <= ci.upper);
+}

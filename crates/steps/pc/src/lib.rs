@@ -5,6 +5,7 @@
 
 mod assess;
 mod assess_section_6_5;
+mod band_runs;
 mod channels;
 pub mod expansion;
 mod figures;

@@ -4,6 +4,9 @@
 //! and the as-published expansion, and the wider intensity distribution
 //! σ = 2 % (Figs 6-20, 6-21).
 
+use crate::band_runs::{
+    sample_moments, variance_z, BandRuns, ModeOutput, RunKind, SpreadShape, BAND_SIGMAS,
+};
 use crate::channels::{channel_moments, longitudinal_initial_state, Channel};
 use crate::expansion::{
     expansion_input, expansion_inputs, Convention, ConventionExpansion, PcExpansion,
@@ -20,13 +23,13 @@ use crate::modes::{
 use crate::reference::deterministic_start_moments;
 use anyhow::Context;
 use mavpc_engine::{FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId};
-use mavpc_numerics::linsys::Vector;
 use mavpc_numerics::polychaos::density::sample_germ;
 use mavpc_numerics::polychaos::modes::ModalClusters;
-use mavpc_numerics::polychaos::simulate::propagate;
-use mavpc_numerics::polychaos::{simulate_expanded, InputHistory, StateMoments, TimeGrid};
+use mavpc_numerics::polychaos::{
+    simulate_expanded, GermDistribution, InputHistory, StateMoments, TimeGrid,
+};
 use mavpc_render::figures::{Figure, Legend, Panel, Series};
-use mavpc_render::tables::{Precision, Table};
+use mavpc_render::tables::{format_significant, Precision, Table};
 use serde::{Deserialize, Serialize};
 
 mavpc_engine::step_params! {
@@ -54,9 +57,10 @@ mavpc_engine::step_params! {
         fig_5_5_modes: Vec<usize> = vec![7, 11], unit "1";
         /// The two modes of Fig 5-6 ("Mode 3 and Mode 6").
         fig_5_6_modes: Vec<usize> = vec![3, 6], unit "1";
-        /// Monte Carlo runs overlaid in Fig 5-2.
+        /// Monte Carlo runs overlaid in Fig 5-2 (each kind: PC surrogate and
+        /// frozen model, on the same germ samples).
         fig_5_2_runs: usize = 100, unit "1";
-        /// Seed of the Fig 5-2 runs (one ChaCha8 stream per run).
+        /// Seed of the Fig 5-2 germ samples (one ChaCha8 stream per run).
         fig_5_2_seed: u64 = 2012, unit "";
         /// Initial state of the example simulation (u, w, q, θ), known exactly: Eq 6-41.
         initial_state: Vec<f64> = EQ_6_41_INITIAL_STATE.to_vec(), unit "m/s, m/s, rad/s, rad";
@@ -79,7 +83,8 @@ pub struct PcSimulate;
 
 /// Fig 5-1: u under one mode, mean ± 3σ.
 pub const FIG_5_1: FigureId = FigureId::new("fig_5_1");
-/// Fig 5-2: Fig 5-1 over Monte Carlo runs of the parametric model.
+/// Fig 5-2: Fig 5-1 over Monte Carlo runs of the PC surrogate, and beside
+/// it over frozen-model runs from the same random initial state.
 pub const FIG_5_2: FigureId = FigureId::new("fig_5_2");
 /// Fig 5-3: mean, σ and skewness of u under one mode.
 pub const FIG_5_3: FigureId = FigureId::new("fig_5_3");
@@ -105,8 +110,11 @@ pub const FIG_6_19: FigureId = FigureId::new("fig_6_19");
 pub const FIG_6_20: FigureId = FigureId::new("fig_6_20");
 /// Fig 6-21: mean and bounds under the stable phugoid modes of the wider σ.
 pub const FIG_6_21: FigureId = FigureId::new("fig_6_21");
-/// Fig 5-2: how many Monte Carlo runs leave the mean ± 3σ bounds.
+/// Fig 5-2: how many Monte Carlo runs leave the mean ± 3σ bounds, against
+/// the exact probability.
 pub const MONTE_CARLO_RUNS: TableId<MonteCarloRunsRow> = TableId::new("ch5_monte_carlo_runs");
+/// Figs 5-5, 5-6: the spread of each mode against Monte Carlo runs.
+pub const MODE_CONTRAST: TableId<ModeContrastRow> = TableId::new("ch5_mode_contrast");
 /// Eq 6-41 example: mean and 3σ at selected times, both conventions.
 pub const EXAMPLE_SIMULATION: TableId<ExampleRow> = TableId::new("ch6_example_simulation");
 /// Eq 6-41 example: extremes of mean ± 3σ per window, both conventions.
@@ -119,7 +127,7 @@ const MODAL_FIGURES: [(FigureId, &str); 12] = [
     (FIG_5_1, "u under one mode, mean ± 3σ"),
     (
         FIG_5_2,
-        "Fig 5-1 overlaid on Monte Carlo runs of the parametric model",
+        "Fig 5-1 overlaid on Monte Carlo runs of the PC surrogate and of the frozen model",
     ),
     (FIG_5_3, "mean, σ and skewness of u under one mode"),
     (FIG_5_4, "q under a short-period mode: initial uncertainty"),
@@ -145,17 +153,48 @@ const MODAL_FIGURES: [(FigureId, &str); 12] = [
     ),
 ];
 
-/// The Fig 5-2 count of Monte Carlo runs outside the mean ± 3σ bounds.
+/// The Fig 5-2 count of Monte Carlo runs of one kind outside the mean ± 3σ
+/// bounds, with its interval and the exact expectation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MonteCarloRunsRow {
     pub mode: usize,
+    /// `pc_surrogate` (the figure the text describes) or `frozen_model`.
+    pub run_kind: String,
     pub runs: usize,
     /// Runs that leave mean ± 3σ at some output time.
     pub runs_outside_bounds: usize,
-    pub max_fraction_outside_at_one_time: f64,
+    /// 95 % Wilson interval of the count (runs × the interval of the probability).
+    pub outside_ci95_low: f64,
+    pub outside_ci95_high: f64,
+    /// Exact probability that a run leaves the bounds at some output time.
+    pub exact_probability_outside: f64,
+    /// runs × exact_probability_outside.
+    pub expected_runs_outside: f64,
     /// Share of all (run, output time) samples outside.
     pub fraction_of_samples_outside: f64,
+    pub expected_fraction_of_samples_outside: f64,
     pub seed: u64,
+}
+
+/// One mode of Figs 5-5/5-6: the shape of its spread (see
+/// [`SpreadShape`]) in the PC solution, in surrogate samples and in
+/// frozen-model runs from the same random initial state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModeContrastRow {
+    pub figure: String,
+    pub mode: usize,
+    pub channel: String,
+    pub eigenvalue_re: f64,
+    pub eigenvalue_im: f64,
+    pub window_s: f64,
+    pub pc_sigma_to_mean: f64,
+    pub pc_sigma_pinch: f64,
+    pub surrogate_sigma_pinch: f64,
+    /// (s²_MC − σ²_PC) in standard errors of s²_MC at the peak of σ_PC.
+    pub surrogate_variance_z_at_peak: f64,
+    pub frozen_sigma_to_mean: f64,
+    pub frozen_sigma_pinch: f64,
+    pub runs: usize,
 }
 
 /// Mean and 3σ of u, α, q, θ at one time of the Eq 6-41 example.
@@ -195,7 +234,7 @@ pub struct EnvelopeRow {
 impl Step for PcSimulate {
     type Params = PcSimulateParams;
     const KIND: &'static str = "pc_simulate";
-    const VERSION: u32 = 1;
+    const VERSION: u32 = 2;
     const SUMMARY: &'static str =
         "PC simulations (Sec 5.4.2, 6.5.4-6.5.7): modal responses, Eq 6-41 example, σ = 2 %, Figs 5-1…5-6, 6-14…6-21";
 
@@ -211,8 +250,9 @@ impl Step for PcSimulate {
         out.extend([
             FIG_6_18.output("Eq 6-41 example, mean ± 3σ of u, α, q, θ over the long window"),
             FIG_6_19.output("Eq 6-41 example, the first seconds"),
-            MONTE_CARLO_RUNS
-                .output("Fig 5-2: how many Monte Carlo runs leave the mean ± 3σ bounds"),
+            MONTE_CARLO_RUNS.output(
+                "Fig 5-2: Monte Carlo runs outside the mean ± 3σ bounds against the exact probability",
+            ),
             EXAMPLE_SIMULATION.output(
                 "Eq 6-41 example: mean and 3σ of u, α, q, θ at selected times, both conventions",
             ),
@@ -220,6 +260,9 @@ impl Step for PcSimulate {
                 .output("Eq 6-41 example: extremes of mean ± 3σ per window, both conventions"),
             WIDE_DISTRIBUTION_MODES
                 .output("modes of the expansion with the wider intensity distribution"),
+            MODE_CONTRAST.output(
+                "Figs 5-5, 5-6: the spread of each mode, PC against surrogate and frozen-model Monte Carlo",
+            ),
         ]);
         out
     }
@@ -497,18 +540,17 @@ fn chapter_5_figures(
     );
     let mode = p.fig_5_1_mode;
     out.figure(FIG_5_1, fig_5_1(study, mode, u)?);
-    let runs = monte_carlo_runs(study, mode, &study.channels[u], p)?;
-    let (_, bounds) = study.long.window(mode, u, 60.0)?;
-    let outside = count_outside(&runs, bounds);
-    out.figure(FIG_5_2, fig_5_2(study, mode, u, &runs, outside.0)?);
+    let runs = band_runs(study, mode, u, p)?;
+    out.figure(FIG_5_2, fig_5_2(study, mode, u, &runs)?);
     out.table(
         MONTE_CARLO_RUNS,
-        monte_carlo_runs_table(mode, runs.len(), outside, p, &study.note),
+        monte_carlo_runs_table(mode, &runs, p, &study.note),
     );
     out.figure(FIG_5_3, fig_5_3(study, mode, u)?);
     out.figure(FIG_5_4, fig_5_4(study, p.fig_5_4_mode, q)?);
     out.figure(FIG_5_5, fig_5_5(study, &p.fig_5_5_modes, q)?);
     out.figure(FIG_5_6, fig_5_6(study, &p.fig_5_6_modes, theta)?);
+    out.table(MODE_CONTRAST, mode_contrast_table(study, p)?);
     Ok(())
 }
 
@@ -537,82 +579,257 @@ fn fig_5_1(study: &ModalStudy, mode: usize, u: usize) -> anyhow::Result<Figure> 
     ))
 }
 
-/// Fig 5-2: Fig 5-1 over the Monte Carlo `runs`.
-fn fig_5_2(
-    study: &ModalStudy,
-    mode: usize,
-    u: usize,
-    runs: &[Vec<f64>],
-    outside: usize,
-) -> anyhow::Result<Figure> {
+/// The random initial state of Figs 5-1…5-3 and its germ, for captions.
+fn modal_initial_distribution(study: &ModalStudy) -> String {
+    let germ = match study.expansion.settings.family.distribution() {
+        GermDistribution::Normal { mean, std_dev } => format!("N({mean}, {}²)", std_dev),
+        GermDistribution::Uniform { low, high } => format!("U({low}, {high})"),
+        GermDistribution::Gamma { shape, scale } => format!("Gamma({shape}, {scale})"),
+        GermDistribution::Beta { a, b, low, high } => format!("Beta({a}, {b}) on ({low}, {high})"),
+    };
+    format!("x(0, ξ) = Σ_k Re(v_k) φ_k(ξ), ξ ~ {germ}")
+}
+
+/// Fig 5-2: Fig 5-1 over the Monte Carlo runs, one panel per kind: PC
+/// surrogate (the text's "Monte Carlo runs of a PCE system") and frozen
+/// model, each titled with its count outside and the exact expectation.
+fn fig_5_2(study: &ModalStudy, mode: usize, u: usize, runs: &[BandRuns]) -> anyhow::Result<Figure> {
     let (t, m) = study.long.window(mode, u, 60.0)?;
-    let mut panel = mode_panel(mode, "U (m/s)", 60.0, Legend::LowerRight);
-    let mut xs = Vec::new();
-    let mut ys = Vec::new();
-    for run in runs {
-        xs.extend_from_slice(t);
-        xs.push(f64::NAN);
-        ys.extend_from_slice(&run[..t.len()]);
-        ys.push(f64::NAN);
-    }
-    panel.push(Series::line("MC Runs", &xs, &ys).color(7));
-    panel.series.extend(variance_bounds(t, m));
-    Ok(modal_figure(
-        "Comparison of mean and variance bounds to Monte Carlo runs",
-        &format!(
-            "u, mode {mode}; {} frozen-model runs, {outside} leave the bounds",
-            runs.len()
-        ),
-        panel,
-        &study.note,
+    let panels = runs
+        .iter()
+        .map(|r| {
+            let mut panel = Panel::new(
+                format!(
+                    "{}: {} of {} leave the bounds (expected {})",
+                    r.kind.label(),
+                    r.outside,
+                    r.paths.len(),
+                    format_significant(r.exact_probability * r.paths.len() as f64, 3),
+                ),
+                "Time (s)",
+                "U (m/s)",
+            )
+            .x_range(0.0, 60.0)
+            .legend(Legend::LowerRight);
+            let (mut xs, mut ys) = (Vec::new(), Vec::new());
+            for run in &r.paths {
+                xs.extend_from_slice(t);
+                xs.push(f64::NAN);
+                ys.extend_from_slice(&run[..t.len()]);
+                ys.push(f64::NAN);
+            }
+            panel.push(Series::line("MC Runs", &xs, &ys).color(7));
+            panel.series.extend(variance_bounds(t, m));
+            panel
+        })
+        .collect();
+    Ok(widened(
+        Figure::grid(
+            format!(
+                "Comparison of mean and variance bounds to Monte Carlo runs (u, mode {mode}, mean ± {BAND_SIGMAS}σ; {}, one ξ per run for x(0) and Ĩ)",
+                modal_initial_distribution(study)
+            ),
+            1,
+            panels,
+        )
+        .with_footnote(&study.note),
     ))
 }
 
-/// The Fig 5-2 count of [`count_outside`] for `runs` runs under `mode`.
+/// Channel `channel` under mode `mode` of `responses`, as runs are drawn
+/// from it.
+fn mode_output<'a>(
+    study: &'a ModalStudy,
+    responses: &'a ModalResponses,
+    mode: usize,
+    channel: usize,
+) -> anyhow::Result<ModeOutput<'a>> {
+    let expansion = study.expansion;
+    let system = &expansion.standard.system;
+    let grid = responses.grid;
+    let initial = study.clusters.mode(mode)?.initial_state();
+    let trajectory = simulate_expanded(system, &initial, &grid, &InputHistory::Zero)?;
+    let weights = &study.channels[channel].weights;
+    let coefficients = (0..=grid.n_steps)
+        .map(|k| trajectory.output_coefficients(k, weights))
+        .collect::<Result<Vec<_>, _>>()?;
+    let (_, moments) = responses.window(mode, channel, responses.horizon())?;
+    Ok(ModeOutput {
+        system,
+        model: &expansion.model.model,
+        grid,
+        weights,
+        initial,
+        coefficients,
+        moments,
+    })
+}
+
+/// Fig 5-2's runs of both kinds on the same germ samples.
+fn band_runs(
+    study: &ModalStudy,
+    mode: usize,
+    u: usize,
+    p: &PcSimulateParams,
+) -> anyhow::Result<Vec<BandRuns>> {
+    let output = mode_output(study, &study.long, mode, u)?;
+    let germ = sample_germ(
+        study.expansion.settings.family,
+        p.fig_5_2_runs,
+        p.fig_5_2_seed,
+    )?;
+    [RunKind::PcSurrogate, RunKind::FrozenModel]
+        .into_iter()
+        .map(|kind| output.runs(kind, &germ))
+        .collect()
+}
+
+/// Runs per mode of the Figs 5-5/5-6 Monte Carlo check.
+const CONTRAST_RUNS: usize = 2000;
+
+/// The Figs 5-5/5-6 check of one mode and channel over 0…`window_s`.
+fn mode_contrast_row(
+    study: &ModalStudy,
+    (figure, responses, window_s): (FigureId, &ModalResponses, f64),
+    mode: usize,
+    channel: usize,
+    germ: &[f64],
+) -> anyhow::Result<ModeContrastRow> {
+    let output = mode_output(study, responses, mode, channel)?;
+    let (t, exact) = responses.window(mode, channel, window_s)?;
+    let pc: Vec<(f64, f64)> = exact.iter().map(|m| (m.mean, m.std_dev)).collect();
+    let lambda = study.clusters.mode(mode)?.eigenvalue;
+    let shape = |moments: &[(f64, f64)]| SpreadShape::of(t, moments, lambda.re);
+    let paths = |kind| -> Vec<Vec<f64>> { germ.iter().map(|&xi| output.path(kind, xi)).collect() };
+    let surrogate_paths = paths(RunKind::PcSurrogate);
+    let surrogate = sample_moments(&surrogate_paths, t.len());
+    let frozen = sample_moments(&paths(RunKind::FrozenModel), t.len());
+    let peak = (0..pc.len())
+        .max_by(|&a, &b| pc[a].1.total_cmp(&pc[b].1))
+        .unwrap_or(0);
+    let (pc_shape, frozen_shape) = (shape(&pc), shape(&frozen));
+    Ok(ModeContrastRow {
+        figure: figure.id().into(),
+        mode,
+        channel: study.channels[channel].name.into(),
+        eigenvalue_re: lambda.re,
+        eigenvalue_im: lambda.im,
+        window_s,
+        pc_sigma_to_mean: pc_shape.sigma_to_mean,
+        pc_sigma_pinch: pc_shape.sigma_pinch,
+        surrogate_sigma_pinch: shape(&surrogate).sigma_pinch,
+        surrogate_variance_z_at_peak: variance_z(&surrogate_paths, peak, &exact[peak]),
+        frozen_sigma_to_mean: frozen_shape.sigma_to_mean,
+        frozen_sigma_pinch: frozen_shape.sigma_pinch,
+        runs: germ.len(),
+    })
+}
+
+/// Figs 5-5 (q, phugoid window to 40 s) and 5-6 (θ, short-period window
+/// to 1.4 s): each mode's spread in the PC solution against Monte Carlo.
+fn mode_contrast_table(study: &ModalStudy, p: &PcSimulateParams) -> anyhow::Result<Table> {
+    let germ = sample_germ(
+        study.expansion.settings.family,
+        CONTRAST_RUNS,
+        p.fig_5_2_seed,
+    )?;
+    let mut rows = Vec::new();
+    for (figure, responses, window, modes, channel) in [
+        (FIG_5_5, &study.long, 40.0, &p.fig_5_5_modes, "q"),
+        (FIG_5_6, &study.short, 1.4, &p.fig_5_6_modes, "theta"),
+    ] {
+        for &mode in modes {
+            rows.push(mode_contrast_row(
+                study,
+                (figure, responses, window),
+                mode,
+                study.channel(channel),
+                &germ,
+            )?);
+        }
+    }
+    Ok(MODE_CONTRAST
+        .table(
+            "Figs 5-5, 5-6: the spread of each mode, PC solution against surrogate and frozen-model Monte Carlo",
+            &rows,
+        )
+        .with_all_precision(Precision::Significant(3))
+        .with_precision("figure", Precision::Plain)
+        .with_precision("channel", Precision::Plain)
+        .note(format!(
+            "Each mode excited alone from x(0, ξ) = Σ_k Re(v_k) φ_k(ξ); {CONTRAST_RUNS} germ samples (seed {}). \
+             Every curve is taken without the mode's decay (× e^(−Re λ t)): sigma_to_mean = max σ / max |mean|, \
+             sigma_pinch = min σ / max σ over the window (0: σ vanishes once per half-cycle). surrogate: samples of \
+             the PC solution, checking the σ formula (surrogate_variance_z_at_peak: sample variance minus PC \
+             variance in standard errors, from the PC kurtosis, at the peak of σ); frozen: the model frozen at Ĩ(ξ) from the same x(0, ξ).",
+            p.fig_5_2_seed
+        ))
+        .note(VARIANCE_NOTE)
+        .note(&study.note))
+}
+
+/// The Fig 5-2 counts of both kinds of run under `mode`.
 fn monte_carlo_runs_table(
     mode: usize,
-    runs: usize,
-    (outside, peak_fraction, sample_fraction): (usize, f64, f64),
+    runs: &[BandRuns],
     p: &PcSimulateParams,
     note: &str,
 ) -> Table {
-    let row = MonteCarloRunsRow {
-        mode,
-        runs,
-        runs_outside_bounds: outside,
-        max_fraction_outside_at_one_time: peak_fraction,
-        fraction_of_samples_outside: sample_fraction,
-        seed: p.fig_5_2_seed,
-    };
+    let rows: Vec<MonteCarloRunsRow> = runs
+        .iter()
+        .map(|r| {
+            let n = r.paths.len();
+            MonteCarloRunsRow {
+                mode,
+                run_kind: r.kind.id().into(),
+                runs: n,
+                runs_outside_bounds: r.outside,
+                outside_ci95_low: r.outside_interval.0 * n as f64,
+                outside_ci95_high: r.outside_interval.1 * n as f64,
+                exact_probability_outside: r.exact_probability,
+                expected_runs_outside: r.exact_probability * n as f64,
+                fraction_of_samples_outside: r.fraction_of_samples,
+                expected_fraction_of_samples_outside: r.expected_fraction_of_samples,
+                seed: p.fig_5_2_seed,
+            }
+        })
+        .collect();
     MONTE_CARLO_RUNS
         .table(
-            "Monte Carlo runs of Fig 5-2 outside the mean ± 3σ bounds",
-            &[row],
+            "Monte Carlo runs of Fig 5-2 outside the mean ± 3σ bounds, against the exact probability",
+            &rows,
         )
-        .with_precision("max_fraction_outside_at_one_time", Precision::Significant(3))
-        .with_precision("fraction_of_samples_outside", Precision::Significant(3))
+        .with_all_precision(Precision::Significant(4))
+        .with_precision("run_kind", Precision::Plain)
         .note(format!(
-            "u over 0–{} s every {} s. A run counts as outside if it leaves mean ± 3σ at any output \
-             time; samples: all (run, output time) pairs (0.27 % for a Gaussian state). Under one \
-             expanded mode the PC solution is a fixed random shape times one deterministic \
-             oscillation, so its σ vanishes at every zero crossing of the mean while the exact \
-             frozen solutions, each at its own frequency, do not. Each run: one germ sample ξ (seeded ChaCha8, one stream per run), the model frozen \
-             at Ĩ = c + s·ξ, initial state Σ_k v_k φ_k(ξ) from the mode's coefficients, exact \
-             propagation.",
+            "u over 0–{} s every {} s. A run counts as outside if it leaves mean ± 3σ at some output \
+             time; samples: all (run, output time) pairs (0.27 % for a Gaussian output at one time). \
+             pc_surrogate: samples of the PC solution x(t, ξ) = Σ_k c_k(t) φ_k(ξ), whose distribution the \
+             bounds describe exactly; frozen_model: the model frozen at Ĩ = c + s·ξ from the same \
+             x(0, ξ), exact propagation. Both use the same germ samples ξ (seeded ChaCha8, one stream \
+             per run). exact_probability_outside: the germ measure of {{ξ : max_t |x(t, ξ) − μ(t)|/σ(t) > 3}} \
+             (scan of ±12σ of the germ in 800 cells, crossings bisected); expected fraction: the \
+             germ-density midpoint rule on the same cells. The interval is the 95 % Wilson interval \
+             of the count.",
             p.phugoid_horizon_s, p.phugoid_dt_s
         ))
         .note(VARIANCE_NOTE)
         .note(note)
 }
 
-/// Fig 5-3: mean, σ and skewness of u under one mode over 0–40 s.
+/// Fig 5-3: mean, σ and skewness of u under one mode over 0–40 s. The
+/// dissertation draws all three on one "U (m/s)" axis; the skewness is
+/// dimensionless, so it gets its own panel below the mean and σ.
 fn fig_5_3(study: &ModalStudy, mode: usize, u: usize) -> anyhow::Result<Figure> {
     let (t40, m40) = study.long.window(mode, u, 40.0)?;
-    let mut panel = mode_panel(mode, "U (m/s)", 40.0, Legend::LowerRight);
     let pick = |f: &dyn Fn(&StateMoments) -> f64| m40.iter().map(f).collect::<Vec<f64>>();
-    panel.push(Series::line("Mean (m/s)", t40, &pick(&|s| s.mean)).color(0));
-    panel.push(Series::line("σ (m/s)", t40, &pick(&|s| s.std_dev)).color(1));
-    panel.push(
+    let mut moments = mode_panel(mode, "U (m/s)", 40.0, Legend::LowerRight);
+    moments.push(Series::line("Mean (m/s)", t40, &pick(&|s| s.mean)).color(0));
+    moments.push(Series::line("σ (m/s)", t40, &pick(&|s| s.std_dev)).color(1));
+    let mut skewness = Panel::new("Skewness", "Time (s)", "Skewness of u (–)")
+        .x_range(0.0, 40.0)
+        .legend(Legend::Hidden);
+    skewness.push(
         Series::line(
             "Skewness (–)",
             t40,
@@ -620,11 +837,16 @@ fn fig_5_3(study: &ModalStudy, mode: usize, u: usize) -> anyhow::Result<Figure> 
         )
         .color(2),
     );
-    Ok(modal_figure(
-        "Mean, variance, and skewness of state under one mode of expanded system",
-        &format!("u, mode {mode}; spread drawn as σ"),
-        panel,
-        &study.note,
+    Ok(widened(
+        Figure::grid(
+            format!(
+                "Mean, variance, and skewness of state under one mode of expanded system (u, mode {mode}; spread as σ; skewness on its own axis; {})",
+                modal_initial_distribution(study)
+            ),
+            1,
+            vec![moments, skewness],
+        )
+        .with_footnote(&study.note),
     ))
 }
 
@@ -687,64 +909,6 @@ fn fig_5_6(study: &ModalStudy, modes: &[usize], theta: usize) -> anyhow::Result<
         panel,
         &study.note,
     ))
-}
-
-/// Fig 5-2: u of `runs` frozen-parameter simulations from the modal
-/// initial state evaluated at sampled germ values, on the phugoid window.
-fn monte_carlo_runs(
-    study: &ModalStudy,
-    mode: usize,
-    u: &Channel,
-    p: &PcSimulateParams,
-) -> anyhow::Result<Vec<Vec<f64>>> {
-    let expansion = study.expansion;
-    let grid = &study.long.grid;
-    let system = &expansion.standard.system;
-    let (n, terms) = (system.n_physical_states(), system.n_terms());
-    let coefficients = study.clusters.mode(mode)?.initial_state();
-    let family = expansion.settings.family;
-    sample_germ(family, p.fig_5_2_runs, p.fig_5_2_seed)?
-        .into_iter()
-        .map(|xi| {
-            let phi = system.basis.evaluate(xi);
-            let x0 = Vector::from_fn(n, |i, _| {
-                (0..terms)
-                    .map(|k| coefficients[i * terms + k] * phi[k])
-                    .sum()
-            });
-            let frozen = expansion.model.model.at(system.parameter.value(xi));
-            let mut u_values = Vec::with_capacity(grid.n_steps + 1);
-            propagate(&frozen, &x0, grid, &InputHistory::Zero, |_, x| {
-                u_values.push(u.weights.iter().zip(x.iter()).map(|(w, v)| w * v).sum())
-            })?;
-            Ok(u_values)
-        })
-        .collect()
-}
-
-/// Runs that leave mean ± 3σ at any time, the largest fraction of runs
-/// outside at one time, and the fraction of all (run, time) samples outside.
-fn count_outside(runs: &[Vec<f64>], moments: &[StateMoments]) -> (usize, f64, f64) {
-    let outside_at = |run: &[f64], k: usize| {
-        let m = &moments[k];
-        (run[k] - m.mean).abs() > 3.0 * m.std_dev
-    };
-    let n = moments.len();
-    let count = runs
-        .iter()
-        .filter(|r| (0..n).any(|k| outside_at(r, k)))
-        .count();
-    let per_time: Vec<usize> = (0..n)
-        .map(|k| runs.iter().filter(|r| outside_at(r, k)).count())
-        .collect();
-    let peak = per_time.iter().copied().max().unwrap_or(0);
-    let total: usize = per_time.iter().sum();
-    let runs_count = runs.len().max(1) as f64;
-    (
-        count,
-        peak as f64 / runs_count,
-        total as f64 / (runs_count * n.max(1) as f64),
-    )
 }
 
 /// The dissertation's y axes of Figs 6-18 (long window) and 6-19 (first
