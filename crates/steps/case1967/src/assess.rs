@@ -291,13 +291,34 @@ fn uncoupled_check(ctx: &Context) -> Option<String> {
         })
         .next()
         .unwrap_or_default();
+    let mut misses: Vec<String> = Vec::new();
+    for r in rows.iter().filter(|r| r.finite_run_within_ci95 != "yes") {
+        let case = r.case_id.split('_').take(2).collect::<Vec<_>>().join("_");
+        let level = r.variants.split(',').next().unwrap_or_default();
+        let key = format!(
+            "{level} {case} {} ({})",
+            r.variable,
+            format_significant(r.mc_rms_about_equilibrium / r.exact_finite_run_rms, 3)
+        );
+        if !misses.contains(&key) {
+            misses.push(key);
+        }
+    }
+    let misses = if misses.is_empty() {
+        String::new()
+    } else {
+        format!(
+            " Outside the interval (mean square after the burn-in; Monte Carlo over exact in brackets): {}. At the spectral level these are fast variables (p̂, α) off by about 1 %, as they were against the stationary values: an effect of the simulation's discretization, not of the run length. At the Table IV level (64 pairs) they are Aircraft 1's β, φ and r, below the exact value while the circuit measure agrees; the per-run mean squares of the slow spiral are strongly skewed at that level, a likely but unverified reason.",
+            misses.join("; ")
+        )
+    };
     Some(format!(
         "Uncoupled Monte Carlo against exact values (case1967_uncoupled_check, {n} case × variable rows; evidence: independent — \
 simulation against the Lyapunov differential equation): the exact expectation of the same finite run from the same initial \
 state (aircraft at rest, gust filters stationary, circuits from zero) lies inside the 95 % interval in {finite} of {n} rows for \
 the mean square after the burn-in and in {circuit} of {n} for Case's circuit at the end of the run; the stationary Lyapunov value \
 only in {stationary} of {n}. The runs start from rest and Aircraft 1's spiral mode (≈ 360 s) does not settle within a 400 s run, so \
-its φ and r stay below their stationary RMS: a bias of the finite run, not of the simulation.{example}",
+its φ and r stay below their stationary RMS: a bias of the finite run, not of the simulation.{example}{misses}",
         n = rows.len()
     ))
 }
