@@ -142,7 +142,11 @@ impl ModeOutput<'_> {
         Ok(BandRuns {
             kind,
             outside,
-            outside_interval: (interval.lower, interval.upper),
+            // The Wilson lower bound of 0 successes is 0 (not its round-off).
+            outside_interval: (
+                if outside == 0 { 0.0 } else { interval.lower },
+                interval.upper,
+            ),
             fraction_of_samples,
             exact_probability: exact.probability,
             expected_fraction_of_samples: expected_fraction_outside_band(
