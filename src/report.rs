@@ -22,7 +22,7 @@ pub struct Report;
 impl Step for Report {
     type Params = ReportParams;
     const KIND: &'static str = "report";
-    const VERSION: u32 = 6;
+    const VERSION: u32 = 7;
     const SUMMARY: &'static str =
         "REPORT.md: every published table and figure beside ours, verdicts, errata, conventions";
 
@@ -55,7 +55,15 @@ impl Step for Report {
             ),
             OutputSpec::table(
                 "report_dashboard",
-                "how many published items reproduce, per verdict",
+                "how many published items reproduce, per verdict, in the headline and in all",
+            ),
+            OutputSpec::table(
+                "report_items",
+                "every published item: verdict, evidence class, headline, values and claims",
+            ),
+            OutputSpec::table(
+                "report_claims",
+                "every claim of the text with its verdict and evidence class",
             ),
         ]
     }
@@ -87,6 +95,8 @@ impl Step for Report {
         out.text("report", render::markdown(&ctx, &items));
         out.table("report_comparisons", render::comparison_table(&items));
         out.table("report_dashboard", render::dashboard_table(&items));
+        out.table("report_items", render::items_table(&items));
+        out.table("report_claims", render::claims_table(&items));
         Ok(out)
     }
 }

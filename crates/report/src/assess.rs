@@ -5,6 +5,7 @@ use crate::comparison::{Printed, Tolerance};
 use crate::context::{Comparison, Context};
 use mavpc_published::PublishedEntry;
 use mavpc_render::figures::{Figure, Panel, SeriesKind};
+use serde::{Deserialize, Serialize};
 
 /// The outcome for one published item.
 #[derive(Debug, Clone, PartialEq)]
@@ -19,8 +20,13 @@ pub enum Verdict {
     /// The publication's values cannot be obtained by any reading we found;
     /// ours are the standard result.
     NotReproducible(String),
+    /// No number compared; the item's claims carry the verdict (the
+    /// least favourable of them).
+    Claim(ClaimVerdict),
     /// Regenerated figure (no numeric comparison possible without the image).
     Regenerated,
+    /// Inputs of the analysis quoted by the text: listed, not judged.
+    Input,
     /// A photograph or conceptual diagram: listed, not regenerated.
     NotRegenerated(String),
     /// Implemented but outside tolerance with no documented reason: a defect.
@@ -36,7 +42,9 @@ impl Verdict {
             Verdict::ReproducedAfterErratum => "reproduced after erratum",
             Verdict::Deviates(_) => "deviates (explained)",
             Verdict::NotReproducible(_) => "not reproducible as printed",
+            Verdict::Claim(v) => v.label(),
             Verdict::Regenerated => "regenerated",
+            Verdict::Input => "input (listed, not judged)",
             Verdict::NotRegenerated(_) => "not regenerated (photograph/diagram)",
             Verdict::Mismatch => "MISMATCH (unexplained)",
             Verdict::NotImplemented => "not yet implemented",
@@ -44,16 +52,152 @@ impl Verdict {
     }
 
     /// Dashboard order.
-    pub const ORDER: [&'static str; 8] = [
+    pub const ORDER: [&'static str; 12] = [
         "reproduced",
         "reproduced after erratum",
         "deviates (explained)",
         "not reproducible as printed",
+        "claim supported",
+        "claim inconclusive",
+        "claim not supported",
         "regenerated",
+        "input (listed, not judged)",
         "not regenerated (photograph/diagram)",
         "MISMATCH (unexplained)",
         "not yet implemented",
     ];
+}
+
+/// What kind of evidence an agreement is: only independent evidence and
+/// arithmetic on printed numbers reproduce anything; the other classes are
+/// listed, and tallied apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Evidence {
+    /// Computed from inputs that do not contain the compared number.
+    Independent,
+    /// Arithmetic on other printed numbers of the publication (Eq 4-10…4-14).
+    PrintedArithmetic,
+    /// Computed from inputs that were reconstructed from the very numbers
+    /// compared (the Chapter 4 tunnel data): agreement shows consistency.
+    ByConstruction,
+    /// The compared number is one of our inputs, read back.
+    InputEcho,
+    /// Computed with a value calibrated on the compared numbers.
+    Fitted,
+}
+
+impl Evidence {
+    /// Every class, in the order the report tallies them.
+    pub const ALL: [Evidence; 5] = [
+        Evidence::Independent,
+        Evidence::PrintedArithmetic,
+        Evidence::ByConstruction,
+        Evidence::InputEcho,
+        Evidence::Fitted,
+    ];
+
+    /// The machine-readable name (`printed_arithmetic`).
+    pub fn id(self) -> &'static str {
+        match self {
+            Evidence::Independent => "independent",
+            Evidence::PrintedArithmetic => "printed_arithmetic",
+            Evidence::ByConstruction => "by_construction",
+            Evidence::InputEcho => "input_echo",
+            Evidence::Fitted => "fitted",
+        }
+    }
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Evidence::Independent => "independent",
+            Evidence::PrintedArithmetic => "arithmetic on printed numbers",
+            Evidence::ByConstruction => "consistent by construction",
+            Evidence::InputEcho => "input echo",
+            Evidence::Fitted => "fitted",
+        }
+    }
+
+    /// What an agreement of this class shows.
+    pub fn meaning(self) -> &'static str {
+        match self {
+            Evidence::Independent => "computed from inputs that do not contain the compared number: a reproduction",
+            Evidence::PrintedArithmetic => "recomputed from other printed numbers of the publication: a check of its arithmetic",
+            Evidence::ByConstruction => "computed from tunnel data reconstructed from the very statistics compared: shows that the analysis is implemented as described and the printed statistics are mutually consistent, not that an experiment was repeated",
+            Evidence::InputEcho => "the printed number is one of our inputs, read back: checks the transcription only",
+            Evidence::Fitted => "computed with a value calibrated on the compared numbers: agreement is not a reproduction",
+        }
+    }
+
+    /// Whether agreement of this class counts in the report's headline.
+    pub fn in_headline(self) -> bool {
+        matches!(self, Evidence::Independent | Evidence::PrintedArithmetic)
+    }
+}
+
+/// The verdict on a claim of the text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ClaimVerdict {
+    Supported,
+    Inconclusive,
+    NotSupported,
+}
+
+impl ClaimVerdict {
+    pub const ALL: [ClaimVerdict; 3] = [
+        ClaimVerdict::Supported,
+        ClaimVerdict::Inconclusive,
+        ClaimVerdict::NotSupported,
+    ];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            ClaimVerdict::Supported => "claim supported",
+            ClaimVerdict::NotSupported => "claim not supported",
+            ClaimVerdict::Inconclusive => "claim inconclusive",
+        }
+    }
+}
+
+/// A statement of the text checked against ours, with its own verdict.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Claim {
+    /// The claim, quoted or paraphrased.
+    pub statement: String,
+    pub verdict: ClaimVerdict,
+    /// What we measured, with the numbers.
+    pub finding: String,
+    pub evidence: Evidence,
+}
+
+/// A value calibrated (fitted) on published numbers: listed under the
+/// report's conventions, and the comparisons with the numbers it was fitted
+/// to carry [`Evidence::Fitted`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Calibration {
+    /// The parameter and its value (`pc_expand.best_fit_mean_pct = 3.681 %`).
+    pub value: String,
+    /// The published numbers it was fitted to.
+    pub fitted_to: String,
+}
+
+/// One of the report's front-page findings and what follows from it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Finding {
+    pub finding: String,
+    pub consequence: String,
+}
+
+/// One eigenvalue for the report's compact modes table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeLine {
+    /// The mode (`short period`).
+    pub mode: String,
+    /// The model and condition (`Eq 6-38, I = 3.5 %`).
+    pub condition: String,
+    pub real_per_s: f64,
+    pub imag_rad_s: f64,
 }
 
 /// What an assessor found for one item.
@@ -67,6 +211,13 @@ pub struct Assessment {
     pub deviation: Option<String>,
     /// The publication's item is not reproducible by any reading (reason).
     pub not_reproducible: Option<String>,
+    /// The evidence class of the item's comparisons (a comparison may carry
+    /// its own; None is [`Evidence::Independent`]).
+    pub evidence: Option<Evidence>,
+    pub claims: Vec<Claim>,
+    pub calibrations: Vec<Calibration>,
+    pub findings: Vec<Finding>,
+    pub modes: Vec<ModeLine>,
 }
 
 impl Assessment {
@@ -82,8 +233,87 @@ impl Assessment {
         self
     }
 
+    /// Adds comparisons of their own evidence class (e.g. a fitted variant
+    /// beside independent columns).
+    pub fn with_evidence(mut self, evidence: Evidence, comparisons: Vec<Comparison>) -> Self {
+        self.comparisons
+            .extend(comparisons.into_iter().map(|mut c| {
+                c.evidence = Some(evidence);
+                c
+            }));
+        self
+    }
+
+    /// The evidence class of the item's comparisons.
+    pub fn evidence(mut self, evidence: Evidence) -> Self {
+        self.evidence = Some(evidence);
+        self
+    }
+
+    /// The class of the item as a whole.
+    pub fn item_evidence(&self) -> Evidence {
+        self.evidence.unwrap_or(Evidence::Independent)
+    }
+
+    /// The class of one of the item's comparisons.
+    pub fn evidence_of(&self, c: &Comparison) -> Evidence {
+        c.evidence.unwrap_or_else(|| self.item_evidence())
+    }
+
     pub fn note(mut self, note: impl Into<String>) -> Self {
         self.notes.push(note.into());
+        self
+    }
+
+    /// A claim of the text with its own verdict.
+    pub fn claim(
+        mut self,
+        statement: impl Into<String>,
+        verdict: ClaimVerdict,
+        finding: impl Into<String>,
+        evidence: Evidence,
+    ) -> Self {
+        self.claims.push(Claim {
+            statement: statement.into(),
+            verdict,
+            finding: finding.into(),
+            evidence,
+        });
+        self
+    }
+
+    /// A value calibrated on published numbers (`fitted_to`).
+    pub fn calibration(mut self, value: impl Into<String>, fitted_to: impl Into<String>) -> Self {
+        self.calibrations.push(Calibration {
+            value: value.into(),
+            fitted_to: fitted_to.into(),
+        });
+        self
+    }
+
+    /// A finding for the report's front page, with its consequence.
+    pub fn finding(mut self, finding: impl Into<String>, consequence: impl Into<String>) -> Self {
+        self.findings.push(Finding {
+            finding: finding.into(),
+            consequence: consequence.into(),
+        });
+        self
+    }
+
+    /// An eigenvalue for the report's compact modes table.
+    pub fn mode(
+        mut self,
+        mode: impl Into<String>,
+        condition: impl Into<String>,
+        real_per_s: f64,
+        imag_rad_s: f64,
+    ) -> Self {
+        self.modes.push(ModeLine {
+            mode: mode.into(),
+            condition: condition.into(),
+            real_per_s,
+            imag_rad_s,
+        });
         self
     }
 
@@ -106,6 +336,9 @@ pub fn verdict(ctx: &Context, entry: &PublishedEntry, a: &Assessment) -> Verdict
     {
         return Verdict::NotRegenerated(entry.content.clone().unwrap_or_default());
     }
+    if a.comparisons.is_empty() && a.claims.is_empty() && a.item_evidence() == Evidence::InputEcho {
+        return Verdict::Input;
+    }
     if a.ours.is_empty() || a.ours.iter().any(|o| ctx.artifact(o).is_none()) {
         return Verdict::NotImplemented;
     }
@@ -113,7 +346,10 @@ pub fn verdict(ctx: &Context, entry: &PublishedEntry, a: &Assessment) -> Verdict
         return Verdict::NotReproducible(reason.clone());
     }
     if a.comparisons.is_empty() {
-        return Verdict::Regenerated;
+        return match a.claims.iter().map(|c| c.verdict).max() {
+            Some(worst) => Verdict::Claim(worst),
+            None => Verdict::Regenerated,
+        };
     }
     if a.comparisons.iter().all(|c| c.within) {
         return if a.comparisons.iter().any(|c| c.erratum.is_some()) {

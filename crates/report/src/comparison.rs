@@ -49,6 +49,11 @@ pub enum Tolerance {
     Relative(f64),
     /// An absolute bound, in the value's unit.
     Absolute(f64),
+    /// The range a value computed from the publication's own printed inputs
+    /// can take when each input lies anywhere in the half-unit interval of its
+    /// printed digits (interval arithmetic): ours must lie in that range or
+    /// round to the printed text.
+    InputRounding(Interval),
 }
 
 impl Default for Tolerance {
@@ -64,6 +69,9 @@ impl Tolerance {
             Tolerance::LastDigit(units) => units * 2.0 * printed.half_unit,
             Tolerance::Relative(r) => r * printed.value.abs(),
             Tolerance::Absolute(a) => a,
+            Tolerance::InputRounding(range) => {
+                range.distance_to_edge(printed.value).max(printed.half_unit)
+            }
         }
     }
 
@@ -73,6 +81,11 @@ impl Tolerance {
             Tolerance::LastDigit(_) => format!("±{}", short(self.bound(printed))),
             Tolerance::Relative(r) => format!("{} %", short(100.0 * r)),
             Tolerance::Absolute(a) => format!("±{}", short(a)),
+            Tolerance::InputRounding(r) => format!(
+                "input rounding {} … {}",
+                mavpc_render::tables::format_significant(r.lo, 4),
+                mavpc_render::tables::format_significant(r.hi, 4)
+            ),
         }
     }
 }
@@ -107,13 +120,139 @@ pub fn check(printed: &Printed, ours: f64, tolerance: Tolerance) -> NumberCheck 
         absolute_difference / printed.value.abs()
     };
     let bound = tolerance.bound(printed);
+    let within = match tolerance {
+        Tolerance::InputRounding(range) => {
+            range.hull(Interval::printed_value(printed)).contains(ours)
+        }
+        _ => absolute_difference <= bound * (1.0 + 1e-9) + 1e-300,
+    };
     NumberCheck {
         printed: printed.clone(),
         ours,
         absolute_difference,
         relative_difference,
         bound,
-        within: ours.is_finite() && absolute_difference <= bound * (1.0 + 1e-9) + 1e-300,
+        within: ours.is_finite() && within,
+    }
+}
+
+/// A closed interval of reals: the propagation of printed digits' rounding
+/// through arithmetic (written here because the four operations on closed
+/// intervals of finite reals are all the report needs).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Interval {
+    pub lo: f64,
+    pub hi: f64,
+}
+
+impl Interval {
+    /// Every value the printed text can stand for: ± half a unit of its last digit.
+    pub fn printed(text: &str) -> Option<Self> {
+        Printed::parse(text).map(|p| Self::printed_value(&p))
+    }
+
+    pub fn printed_value(p: &Printed) -> Self {
+        Self {
+            lo: p.value - p.half_unit,
+            hi: p.value + p.half_unit,
+        }
+    }
+
+    pub fn exact(x: f64) -> Self {
+        Self { lo: x, hi: x }
+    }
+
+    pub fn contains(&self, x: f64) -> bool {
+        let slack = 1e-12 * self.lo.abs().max(self.hi.abs());
+        x >= self.lo - slack && x <= self.hi + slack
+    }
+
+    /// The smallest interval holding both.
+    pub fn hull(&self, other: Interval) -> Interval {
+        Interval {
+            lo: self.lo.min(other.lo),
+            hi: self.hi.max(other.hi),
+        }
+    }
+
+    /// The larger distance from `x` to an end.
+    fn distance_to_edge(&self, x: f64) -> f64 {
+        (x - self.lo).abs().max((self.hi - x).abs())
+    }
+
+    fn from_corners(corners: [f64; 4]) -> Interval {
+        Interval {
+            lo: corners.iter().copied().fold(f64::INFINITY, f64::min),
+            hi: corners.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+
+    /// |x| as an interval.
+    pub fn abs(self) -> Interval {
+        if self.lo >= 0.0 {
+            self
+        } else if self.hi <= 0.0 {
+            Interval {
+                lo: -self.hi,
+                hi: -self.lo,
+            }
+        } else {
+            Interval {
+                lo: 0.0,
+                hi: self.hi.max(-self.lo),
+            }
+        }
+    }
+}
+
+impl std::ops::Add for Interval {
+    type Output = Interval;
+    fn add(self, o: Interval) -> Interval {
+        Interval {
+            lo: self.lo + o.lo,
+            hi: self.hi + o.hi,
+        }
+    }
+}
+
+impl std::ops::Sub for Interval {
+    type Output = Interval;
+    fn sub(self, o: Interval) -> Interval {
+        Interval {
+            lo: self.lo - o.hi,
+            hi: self.hi - o.lo,
+        }
+    }
+}
+
+impl std::ops::Mul for Interval {
+    type Output = Interval;
+    fn mul(self, o: Interval) -> Interval {
+        Interval::from_corners([
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        ])
+    }
+}
+
+impl std::ops::Div for Interval {
+    type Output = Interval;
+    /// A divisor that contains 0 gives the whole real line.
+    fn div(self, o: Interval) -> Interval {
+        if o.lo <= 0.0 && o.hi >= 0.0 {
+            return Interval {
+                lo: f64::NEG_INFINITY,
+                hi: f64::INFINITY,
+            };
+        }
+        Interval::from_corners([
+            self.lo / o.lo,
+            self.lo / o.hi,
+            self.hi / o.lo,
+            self.hi / o.hi,
+        ])
     }
 }
 
@@ -142,6 +281,27 @@ mod tests {
         }
         assert!(Printed::parse("no change").is_none());
         assert!(Printed::parse("NaN").is_none());
+    }
+
+    #[test]
+    fn input_rounding_ranges_follow_the_printed_digits() {
+        // Eq 4-11: 0.0402/0.660 may be anything in 0.06079…0.06103, so the
+        // printed 0.0610 is no rounding error.
+        let r = Interval::printed("0.0402").unwrap() / Interval::printed("0.660").unwrap();
+        assert!(
+            (r.lo - 0.060788).abs() < 1e-5 && (r.hi - 0.061033).abs() < 1e-5,
+            "{r:?}"
+        );
+        let p = Printed::parse("0.0610").unwrap();
+        assert!(check(&p, 0.06091, Tolerance::InputRounding(r)).within);
+        assert!(!check(&p, 0.06091, Tolerance::default()).within);
+        assert!(!check(&p, 0.0612, Tolerance::InputRounding(r)).within);
+        let d = Interval::printed("0.679").unwrap() - Interval::printed("0.660").unwrap();
+        assert!((d.lo - 0.018).abs() < 1e-12 && (d.hi - 0.020).abs() < 1e-12);
+        assert_eq!(
+            Interval { lo: -2.0, hi: 1.0 }.abs(),
+            Interval { lo: 0.0, hi: 2.0 }
+        );
     }
 
     #[test]

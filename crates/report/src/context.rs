@@ -27,6 +27,8 @@ pub struct Comparison {
     pub relative_difference: f64,
     pub tolerance: String,
     pub within: bool,
+    /// The comparison's own evidence class, where it differs from its item's.
+    pub evidence: Option<crate::assess::Evidence>,
 }
 
 /// Everything the entries can read.
@@ -219,6 +221,7 @@ impl<'a> Context<'a> {
             absolute_difference: c.absolute_difference,
             relative_difference: c.relative_difference,
             within: c.within,
+            evidence: None,
         })
     }
 
