@@ -1,5 +1,7 @@
-//! The reproduction report: deterministic, complete in its references, and
-//! every erratum it lists is used by a comparison.
+//! The reproduction report: deterministic, complete in its references, every
+//! erratum it lists used by a comparison, its tallies those of its
+//! machine-readable twin, fitted values disclosed and out of the headline,
+//! every transcribed claim assessed, no long paragraph said twice.
 
 mod common;
 
@@ -15,6 +17,33 @@ use std::sync::OnceLock;
 struct ShippedReports {
     first: String,
     forced: String,
+    /// The twin tables of the first run (CSV rows split into cells).
+    items: Vec<Vec<String>>,
+    comparisons: Vec<Vec<String>>,
+    claims: Vec<Vec<String>>,
+}
+
+/// The rows of a CSV written by the render crate (quoted cells may hold commas).
+fn csv_rows(text: &str) -> Vec<Vec<String>> {
+    text.lines()
+        .map(|line| {
+            let (mut cells, mut cell, mut quoted) = (Vec::new(), String::new(), false);
+            let mut chars = line.chars().peekable();
+            while let Some(c) = chars.next() {
+                match c {
+                    '"' if quoted && chars.peek() == Some(&'"') => {
+                        cell.push('"');
+                        chars.next();
+                    }
+                    '"' => quoted = !quoted,
+                    ',' if !quoted => cells.push(std::mem::take(&mut cell)),
+                    _ => cell.push(c),
+                }
+            }
+            cells.push(cell);
+            cells
+        })
+        .collect()
 }
 
 fn shipped_reports() -> &'static ShippedReports {
@@ -36,9 +65,25 @@ fn shipped_reports() -> &'static ShippedReports {
             std::fs::read_to_string(dir.join("results/REPORT.md")).unwrap()
         };
         let first = run(Vec::new());
+        let table = |name: &str| {
+            csv_rows(
+                &std::fs::read_to_string(dir.join(format!("results/tables/{name}.csv"))).unwrap(),
+            )
+        };
+        let (items, comparisons, claims) = (
+            table("report_items"),
+            table("report_comparisons"),
+            table("report_claims"),
+        );
         let forced = run(vec!["report".into()]);
         let _ = std::fs::remove_dir_all(&dir);
-        ShippedReports { first, forced }
+        ShippedReports {
+            first,
+            forced,
+            items,
+            comparisons,
+            claims,
+        }
     })
 }
 
@@ -122,6 +167,195 @@ fn every_numbered_artifact_of_the_pipeline_has_a_published_counterpart() {
                     step.name
                 );
             }
+        }
+    }
+}
+
+/// The cells of column `name` of a twin table (header in row 0).
+fn column<'t>(rows: &'t [Vec<String>], name: &str) -> Vec<&'t str> {
+    let j = rows[0]
+        .iter()
+        .position(|c| c == name)
+        .unwrap_or_else(|| panic!("no column {name} in {:?}", rows[0]));
+    rows[1..].iter().map(|r| r[j].as_str()).collect()
+}
+
+/// The section of REPORT.md under heading `heading`, up to the next `## `.
+fn section<'r>(report: &'r str, heading: &str) -> &'r str {
+    let (_, rest) = report
+        .split_once(&format!("\n## {heading}\n"))
+        .unwrap_or_else(|| panic!("REPORT.md has no section {heading}"));
+    rest.split("\n## ").next().unwrap()
+}
+
+/// The classes the headline counts.
+const HEADLINE: [&str; 2] = ["independent", "printed_arithmetic"];
+
+#[test]
+fn the_summary_tallies_are_those_of_the_machine_readable_twin() {
+    let r = shipped_reports();
+    let summary = section(&r.first, "Summary");
+    let (verdicts, classes, headline) = (
+        column(&r.items, "verdict"),
+        column(&r.items, "evidence"),
+        column(&r.items, "headline"),
+    );
+    for (class, h) in classes.iter().zip(&headline) {
+        assert_eq!(
+            *h == "yes",
+            HEADLINE.contains(class),
+            "{class}: headline {h}"
+        );
+    }
+    let distinct: BTreeSet<&str> = verdicts.iter().copied().collect();
+    for verdict in distinct {
+        let all = verdicts.iter().filter(|v| **v == verdict).count();
+        let in_headline = verdicts
+            .iter()
+            .zip(&headline)
+            .filter(|(v, h)| **v == verdict && **h == "yes")
+            .count();
+        let row = format!("| {verdict} | {in_headline} | {all} |");
+        assert!(summary.contains(&row), "summary lacks `{row}`");
+    }
+    // Values per evidence class, from the comparisons twin.
+    let (evidence, within) = (
+        column(&r.comparisons, "evidence"),
+        column(&r.comparisons, "within"),
+    );
+    for (class, label) in [
+        ("independent", "independent"),
+        ("printed_arithmetic", "arithmetic on printed numbers"),
+        ("by_construction", "consistent by construction"),
+        ("input_echo", "input echo"),
+        ("fitted", "fitted"),
+    ] {
+        let values = evidence.iter().filter(|e| **e == class).count();
+        let ok = evidence
+            .iter()
+            .zip(&within)
+            .filter(|(e, w)| **e == class && **w == "yes")
+            .count();
+        let row = format!(" | {values} | {ok} |");
+        let line = summary
+            .lines()
+            .find(|l| l.starts_with(&format!("| {label} |")))
+            .unwrap_or_else(|| panic!("summary lacks the {label} row"));
+        assert!(
+            line.ends_with(&row),
+            "`{line}` against {values} values, {ok} within"
+        );
+    }
+    assert!(evidence.contains(&"fitted") && evidence.contains(&"by_construction"));
+}
+
+#[test]
+fn every_fitted_value_is_disclosed_and_left_out_of_the_headline() {
+    let r = shipped_reports();
+    let conventions = section(&r.first, "Conventions and calibrated values");
+    let ids = column(&r.comparisons, "id");
+    let fitted: BTreeSet<&str> = ids
+        .iter()
+        .zip(column(&r.comparisons, "evidence"))
+        .filter(|(_, e)| *e == "fitted")
+        .map(|(id, _)| *id)
+        .collect();
+    assert!(
+        fitted.contains("table_6_1") && fitted.contains("eq_6_38"),
+        "{fitted:?}"
+    );
+    for id in &fitted {
+        let anchor = format!("(#{})", id.replace('_', "-"));
+        assert!(
+            conventions.contains(&anchor),
+            "{id} has fitted comparisons but no calibration in the conventions section"
+        );
+    }
+    for must in [
+        "best_fit_mean_pct",
+        "trim_alpha_rad",
+        "six calibrated values",
+    ] {
+        assert!(conventions.contains(must), "conventions lack {must}");
+    }
+    // The headline counts items of independent or arithmetic evidence only.
+    for ((id, class), headline) in column(&r.items, "id")
+        .iter()
+        .zip(column(&r.items, "evidence"))
+        .zip(column(&r.items, "headline"))
+    {
+        if class == "fitted" {
+            assert_eq!(headline, "no", "{id} is fitted yet in the headline");
+        }
+    }
+    // The front matter comes before the chapters it governs.
+    let at = |h: &str| r.first.find(h).unwrap_or_else(|| panic!("no {h}"));
+    assert!(at("## Findings") < at("## Summary"));
+    assert!(at("## Conventions and calibrated values") < at("## Chapter 4"));
+}
+
+#[test]
+fn every_transcribed_claim_is_assessed() {
+    let r = shipped_reports();
+    let assessed: BTreeSet<&str> = column(&r.items, "id").into_iter().collect();
+    for e in std::fs::read_dir(repo().join("data/published"))
+        .unwrap()
+        .flatten()
+    {
+        if e.path().extension().is_none_or(|x| x != "yaml") {
+            continue;
+        }
+        for entry in PublishedDocument::load(&e.path()).unwrap().entries {
+            if entry.id.contains("prose_") {
+                assert!(
+                    assessed.contains(entry.id.as_str()),
+                    "{} is never assessed",
+                    entry.id
+                );
+            }
+        }
+    }
+    let with_claims: BTreeSet<&str> = column(&r.claims, "id").into_iter().collect();
+    for id in [
+        "prose_4_nrmsd",
+        "prose_4_percentages",
+        "fig_4_10",
+        "fig_4_11",
+        "fig_6_1",
+        "prose_6_linearization",
+        "case1967_prose_findings",
+    ] {
+        assert!(with_claims.contains(id), "{id} has no claim verdict");
+    }
+    for v in column(&r.claims, "verdict") {
+        assert!(
+            [
+                "claim supported",
+                "claim not supported",
+                "claim inconclusive"
+            ]
+            .contains(&v),
+            "{v}"
+        );
+    }
+}
+
+/// Paragraphs, list items and table cells of a Markdown text.
+fn segments(text: &str) -> Vec<&str> {
+    text.split("\n\n")
+        .flat_map(|block| block.split('\n'))
+        .flat_map(|line| line.split(" | "))
+        .map(|s| s.trim_start_matches(['-', '|', ' ']).trim())
+        .collect()
+}
+
+#[test]
+fn no_long_paragraph_is_said_twice() {
+    let report = shipped_reports().first.as_str();
+    let mut seen = BTreeSet::new();
+    for s in segments(report) {
+        if s.chars().count() > mavpc_report::render::REPEATED_PARAGRAPH_CHARS {
+            assert!(seen.insert(s), "said twice: {s}");
         }
     }
 }

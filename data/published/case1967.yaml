@@ -363,9 +363,11 @@ errata:
     evidence: >-
       The report's own printed quartic (10k1)⁴ + 3.35(10k1)³ + 2.84(10k1)² + 7.01(10k1) + 0.0513 = 0 has
       the roots −0.00073, −0.3153 and −0.00949 ± 0.1486i, not −0.00815 ± 0.148i; Table I gives −0.00959
-      ± 0.1486i. No single Table I digit change gives −0.00815, while replacing the quartic's 2.84 by
-      2.74 reproduces every printed root (−0.318, −0.00813 ± 0.148i, −0.00073): a slip in the root
-      extraction, not in the data.
+      ± 0.1486i. No single Table I digit change gives −0.00815. Replacing the quartic's 2.84 by 2.74
+      reproduces the printed Dutch-roll and spiral roots (−0.00813 ± 0.148i, −0.00073) but not the
+      roll root (−0.318 against the printed −0.315, which the quartic as printed gives: −0.3153), so
+      no single change of the quartic gives every printed root: a slip in extracting the Dutch-roll
+      pair, not in the data.
 
   - id: EC.1a
     entry: case1967_table_2

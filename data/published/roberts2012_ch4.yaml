@@ -324,7 +324,12 @@ entries:
     title: Neutral point from the static derivatives
     location: Eq 4-9, Sec 4.1.4, p. 62
     values: {}
-    notes: Formula only, printed as x_np = MYα / Lα (the results of Eq 4-10/4-11 are printed positive).
+    notes: >-
+      Formula only, printed as x_np = MYα / Lα (the results of Eq 4-10/4-11 are printed positive).
+      Eq 4-10…4-12 and the percent changes of Sec 4.1.3 are computed from rounded printed numbers; the
+      report compares them within the range those inputs' rounding allows, under which 0.0610 (Eq 4-11),
+      0.0145 and 1.5 cm (Eq 4-12), 2.8 % and 32 % (Sec 4.1.3) are not errata: 0.0402/0.660 lies anywhere
+      in 0.06079…0.06103.
 
   - id: eq_4_10
     kind: values
@@ -599,30 +604,6 @@ errata:
       +1.28e-2, and the coded intercept 0.727 requires the positive natural Γ term (−Γ would give
       0.701).
 
-  - id: E4.5
-    entry: eq_4_11
-    item: "x_np_swept_m"
-    printed: "0.0610"
-    corrected: "0.0609"
-    evidence: >-
-      Rounding: the equation's own numbers give 0.0402/0.660 = 0.06091 m.
-
-  - id: E4.6
-    entry: eq_4_12
-    item: "delta_x_np_m"
-    printed: "0.0145"
-    corrected: "0.0144"
-    evidence: >-
-      Inherits E4.5: 0.06091 − 0.04652 = 0.01439 m, so the prose's "1.5 cm" is 1.4 cm.
-
-  - id: E4.6b
-    entry: eq_4_12
-    item: "delta_x_np_prose_cm"
-    printed: "1.5"
-    corrected: "1.4"
-    evidence: >-
-      The prose rounds the printed 0.0145 m; the unrounded shift is 0.01439 m = 1.4 cm (E4.6).
-
   - id: E4.7
     entry: prose_4_geometry
     item: "aspect_ratio"
@@ -631,19 +612,3 @@ errata:
     evidence: >-
       0.8 m is the span: b²/S = 0.8²/0.2 = 3.2. The measured Lα = 0.531 N/deg at q·S = 8.44 N is CLα =
       3.61 /rad, close to the Helmbold estimate for AR = 3.2 (3.48 /rad), not for AR = 0.8.
-
-  - id: E4.8
-    entry: prose_4_percentages
-    item: "lift_alpha_turbulence_swept_pct"
-    printed: "2.8"
-    corrected: "2.9"
-    evidence: >-
-      From the printed means of Table 4-7, (0.679 − 0.660)/0.660 = 2.88 %, which rounds to 2.9 %.
-
-  - id: E4.9
-    entry: prose_4_percentages
-    item: "mx_beta_turbulence_unswept_pct"
-    printed: "32"
-    corrected: "33"
-    evidence: >-
-      From the printed means of Table 4-10, (0.0432 − 0.0326)/0.0326 = 32.5 %, i.e. 33 %.

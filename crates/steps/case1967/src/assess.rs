@@ -19,7 +19,7 @@ use mavpc_case1967::data::serde_name;
 use mavpc_case1967::statistics::Measure;
 use mavpc_published::PublishedEntry;
 use mavpc_render::tables::format_significant;
-use mavpc_report::assess::{printed_cell, Assessment};
+use mavpc_report::assess::{printed_cell, Assessment, ClaimVerdict, Evidence};
 use mavpc_report::comparison::Tolerance;
 use mavpc_report::context::{Comparison, Context};
 
@@ -137,6 +137,7 @@ fn table_1(ctx: &Context, entry: &PublishedEntry) -> Assessment {
         .filter(|c| !c.item.contains("': "))
         .collect();
     Assessment::new(&[TABLE_1.id()])
+        .evidence(Evidence::InputEcho)
         .with(plain)
         .with(compare_aircraft_rows(ctx, entry, ours, &whole, Tolerance::default()))
         .note("The C_L-dependent (whole) derivatives are compared as text in case1967_table_1 (constant, C_L and C_L² coefficients); Aircraft 1's C_l_r' intercept is +0.01 in the rebuild (the OCR's −0.01 would give C_l_r = 0.105, not the 0.125 printed in the same table, and a spiral root −0.0017 against the printed −0.00073).")
@@ -195,8 +196,6 @@ fn table_4(ctx: &Context, entry: &PublishedEntry) -> Assessment {
         ("b/2 ft", "b/2 ft"),
         ("k0m", "k0m"),
         ("sqrt(k0m)", "sqrt(k0m)"),
-        ("sigma_alpha_g", "sigma_alpha_g"),
-        ("[100 sigma_alpha_g] volts", "[100 sigma_alpha_g] volts"),
         ("sigma_p_g", "sigma_p_g (spectral level)"),
         (
             "[100 sigma_p_g] volts",
@@ -220,11 +219,38 @@ fn table_4(ctx: &Context, entry: &PublishedEntry) -> Assessment {
         ours("sigma_p_g (table_iv level)")
             .map_or("–".into(), |v| format_significant(v[aircraft], 3))
     };
-    Assessment::new(&[TABLE_4.id()])
+    // Case's σ_αg is the nominal σ̂ = σ/u0, not the RMS the filter delivers
+    // (√(σ_s²/σ̂²)·σ̂): compare like with like.
+    let variance_ratio = ctx
+        .rows(&FILTER_RMS)
+        .iter()
+        .find(|r| r.quantity == "alpha_g_variance_ratio")
+        .map(|r| r.filter);
+    let nominal = |quantity: &str| {
+        let delivered = ours(quantity.strip_suffix(" nominal")?)?;
+        let ratio = variance_ratio?.sqrt();
+        Some(delivered.map(|v| v / ratio))
+    };
+    let nominal_rows = [
+        ("sigma_alpha_g", "sigma_alpha_g nominal"),
+        (
+            "[100 sigma_alpha_g] volts",
+            "[100 sigma_alpha_g] volts nominal",
+        ),
+    ];
+    Assessment::new(&[TABLE_4.id(), FILTER_RMS.id()])
         .with(compare_aircraft_rows(ctx, entry, ours, &exact, Tolerance::default()))
         .with(compare_aircraft_rows(ctx, entry, ours, &rate, FROM_ROUNDED_FILTER_FIGURE))
+        .with_evidence(
+            Evidence::InputEcho,
+            compare_aircraft_rows(ctx, entry, nominal, &nominal_rows, Tolerance::default()),
+        )
         .note("σ_α̇g and σ_pg rows compared to 0.5 %: Case computes them as 12.2·k0·σ̂ and 6.94·k0·σ̂ with his rounded figures; the filters give 12.17 and 6.924.")
-        .deviation("Case lists σ_αg = σ/u0 = 0.04 (4.00 V), the nominal intensity; ours is the RMS the filter actually delivers, √0.985·σ̂ = 0.0397, since the filter's variance is 0.985 σ̂² (his own σ_s² = 0.98 σ²).")
+        .note(format!(
+            "Case lists σ_αg = σ/u0 (4.00 V), the nominal intensity, compared here with ours (an input echo: σ = 10 fps, u0 = 250 fps); the RMS the filter actually delivers is √{}·σ̂ = {} (his own σ_s² = 0.98 σ²).",
+            variance_ratio.map_or("–".into(), |v| format_significant(v, 3)),
+            ours("sigma_alpha_g").map_or("–".into(), |v| format_significant(v[0], 3)),
+        ))
         .note(format!(
             "p̂_g is compared at the level of the printed filter F_y (erratum EC.2); the level Table IV prints is our `table_iv` level, {} and {} — both levels are simulated by case1967_runs.",
             table_iv_level(0),
@@ -269,13 +295,17 @@ fn findings(ctx: &Context) -> Assessment {
         .iter()
         .filter(|r| Some(r.variants.as_str()) == primary && r.measure == CLAIMS_MEASURE)
     {
-        a = a.note(format!(
-            "{} — {}: **{}**. {}",
-            row.id,
-            row.claim,
-            serde_name(&row.verdict).replace('_', " "),
-            row.measured
-        ));
+        let verdict = match serde_name(&row.verdict).as_str() {
+            "supported" => ClaimVerdict::Supported,
+            "not_supported" => ClaimVerdict::NotSupported,
+            _ => ClaimVerdict::Inconclusive,
+        };
+        a = a.claim(
+            format!("{} — {}", row.id, row.claim),
+            verdict,
+            row.measured.clone(),
+            Evidence::Independent,
+        );
     }
     if let Some(p) = primary {
         a = a.note(format!(

@@ -3,16 +3,20 @@
 //! compared with ours.
 
 use crate::lateral_model::{EQ_8_2, LATERAL_MODES, VEHICLE};
-use crate::lqr::{DesignCheckRow, CLOSED_LOOP_EIGENVALUES, EQ_8_9, LQR_DESIGN};
+use crate::lqr::{
+    DesignCheckRow, DesignModel, CLOSED_LOOP_EIGENVALUES, CONTROLLER, EQ_8_9, LQR_DESIGN,
+};
 use crate::path_evaluation::{
     self as evaluation, kind_name, EvaluationIds, ProbabilityRow, YesNo, FIG_8_11,
 };
 use crate::path_monte_carlo::{self as monte_carlo, MonteCarloIds};
+use crate::printed_control::gains_from_printed_model;
 use mavpc_engine::{ModelId, TableId};
 use mavpc_numerics::probability::ZoneKind;
+use mavpc_published::ErratumKind;
 use mavpc_published::PublishedEntry;
-use mavpc_report::assess::{axis_notes, short, Assessment};
-use mavpc_report::comparison::Tolerance;
+use mavpc_report::assess::{axis_notes, short, Assessment, Evidence};
+use mavpc_report::comparison::{Interval, Tolerance};
 use mavpc_report::context::{Comparison, Context};
 use serde::de::DeserializeOwned;
 
@@ -27,9 +31,9 @@ Eq 8-12/8-13), which the tests check for ours.";
 const LONGITUDINAL_FROM_CHAIN: &str = "The longitudinal block is Eq 6-40 as the Chapter 4–6 chain regenerates it \
 from the reconstructed tunnel data (linearize.model), not the printed Eq 6-40: its entries differ from the \
 printed ones in the third or fourth figure (e.g. X_u −0.02802 against −0.02798), and the longitudinal gains \
-inherit that (K(1,θ) 5.322 against 5.325). With the printed Eq 6-40 the gains agree with the printed ones to \
-within 0.06 % (ratios 0.9994–1.0004, tests/control_steps.rs), which is still 1–3 units of the last printed \
-digit for several gains: the published gains were computed from unrounded matrices.";
+inherit that (K(1,θ) 5.322 against 5.325). The printed-model control rows design the same tracker on the \
+printed Eq 8-2 and Eq 8-8 digits: where they too miss, the printed gains do not follow from the printed model \
+to its printed digits.";
 
 /// The assessment of a Chapter 7 or 8 item, if it has one.
 pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
@@ -62,7 +66,12 @@ pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
 
 /// Eq 8-1 (an input): its lateral block and B against the Eq 8-2 built from it.
 fn eq_8_1(ctx: &Context, entry: &PublishedEntry) -> Assessment {
-    Assessment::new(&[EQ_8_2.id(), LATERAL_MODES.id()])
+    with_lateral_modes(ctx, Assessment::new(&[EQ_8_2.id(), LATERAL_MODES.id()]))
+        .evidence(Evidence::InputEcho)
+        .finding(
+            "The printed lateral block of Eq 8-1/8-2 has L_r and N_p with the wrong signs (E8.1–E8.4): as printed it has an unstable real root and no Dutch roll.",
+            "Nothing of Chapter 8 can be run on the matrices as printed; the Eq 8-9 gains, the lateral modes and the PC closed loop all require the sign-corrected L_r, N_p, which every result here uses.",
+        )
         .with(matrix_comparisons(ctx, entry, EQ_8_2, &[("A", "A0"), ("B", "B")], |symbol, r, c| {
             symbol == "B" || !(is_longitudinal(r) || is_longitudinal(c))
         }))
@@ -72,23 +81,44 @@ fn eq_8_1(ctx: &Context, entry: &PublishedEntry) -> Assessment {
 
 /// Eq 8-2: every entry of A0, A1 and B.
 fn eq_8_2(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    let from_eq_8_1 = |symbol: &str, r: &str, c: &str| {
+        symbol == "B" || (symbol == "A0" && !(is_longitudinal(r) || is_longitudinal(c)))
+    };
     with_largest_miss(
-        Assessment::new(&[EQ_8_2.id(), LATERAL_MODES.id()]).with(matrix_comparisons(
-            ctx,
-            entry,
-            EQ_8_2,
-            &[("A0", "A0"), ("A1", "A1"), ("B", "B")],
-            |_, _, _| true,
-        )),
+        Assessment::new(&[EQ_8_2.id(), LATERAL_MODES.id()])
+            .with_evidence(
+                Evidence::InputEcho,
+                matrix_comparisons(ctx, entry, EQ_8_2, &[("A0", "A0"), ("A1", "A1"), ("B", "B")], from_eq_8_1),
+            )
+            .with(matrix_comparisons(
+                ctx,
+                entry,
+                EQ_8_2,
+                &[("A0", "A0"), ("A1", "A1"), ("B", "B")],
+                |s, r, c| !from_eq_8_1(s, r, c),
+            ))
+            .evidence(Evidence::Fitted),
     )
     .deviation(LONGITUDINAL_FROM_CHAIN)
-    .note("Lateral turbulence terms by the Section 8.1 rule (lateral_model.lateral_turbulence_factor = −0.1, v column only): they reproduce the printed 0.0219, 3.893, 0.0490 exactly.")
-    .note(lateral_modes_note(ctx))
+    .note("Lateral turbulence terms by the Section 8.1 rule (lateral_model.lateral_turbulence_factor = −0.1, v column only, read from \"roughly one-tenth … of the opposite sign\" so that it reproduces the printed 0.0219, 3.893, 0.0490). The lateral A0 and B are Eq 8-1 read back (input echo); the longitudinal block (Eq 6-40, calibrated) and A1 are fitted.")
+    .calibration(
+        "lateral_model.lateral_turbulence_factor = −0.1",
+        "the printed lateral turbulence terms 0.0219, 3.893, 0.0490 of Eq 8-2",
+    )
 }
 
 /// Eq 8-8: Q(∫ψ, ∫ψ) recovered from our gains by the CARE identity.
 fn eq_8_8(ctx: &Context, id: &str) -> Assessment {
     let design = ctx.rows(&LQR_DESIGN);
+    let printed_kff = ctx
+        .published(EQ_8_9.id())
+        .and_then(|e| e.matrices.get("Kff"))
+        .map(|rows| {
+            rows.iter()
+                .filter_map(|r| Interval::printed(r.first()?))
+                .fold(Interval::exact(0.0), |sum, k| sum + k * k)
+        });
+    let midpoint = printed_kff.map(|r| 0.5 * (r.lo + r.hi));
     Assessment::new(&[LQR_DESIGN.id(), EQ_8_9.id()])
         .with(
             ctx.compare(
@@ -101,21 +131,35 @@ fn eq_8_8(ctx: &Context, id: &str) -> Assessment {
             .into_iter()
             .collect(),
         )
-        .note("Q and R are parameters of step lqr with Eq 8-8 as defaults. Compared: Q(∫ψ, ∫ψ) recovered from our gains by the CARE identity Kffᵀ·R·Kff = Q(∫ψ, ∫ψ), which holds because the integral state's column of A_supp is zero; the published Kff gives 0.3502² + 1.174² = 1.5009, which confirms Q(1,1) = 1.5, R = I and a continuous-time design.")
+        .evidence(Evidence::InputEcho)
+        .with_evidence(
+            Evidence::PrintedArithmetic,
+            ctx.compare(
+                id,
+                "Q(int_psi,int_psi) from the printed Kff",
+                "1.5",
+                midpoint,
+                printed_kff.map_or_else(Tolerance::default, Tolerance::InputRounding),
+            )
+            .into_iter()
+            .collect(),
+        )
+        .note("Q and R are parameters of step lqr with Eq 8-8 as defaults, so Q(∫ψ, ∫ψ) recovered from our gains is an input echo; the independent check is the printed Kff. Compared: Q(∫ψ, ∫ψ) recovered from our gains by the CARE identity Kffᵀ·R·Kff = Q(∫ψ, ∫ψ), which holds because the integral state's column of A_supp is zero; the published Kff gives 0.3502² + 1.174² = 1.5009, which confirms Q(1,1) = 1.5, R = I and a continuous-time design.")
 }
 
 /// Eq 8-9: every gain, with the accuracy of the design.
 fn eq_8_9(ctx: &Context, entry: &PublishedEntry) -> Assessment {
     let rows = ctx.rows(&LQR_DESIGN);
     let design = |quantity: &str| dash_or(DesignCheckRow::find(&rows, quantity), short);
-    with_largest_miss(
+    with_largest_miss(with_closed_loop_modes(
+        ctx,
         Assessment::new(&[EQ_8_9.id(), LQR_DESIGN.id(), CLOSED_LOOP_EIGENVALUES.id()]).with(
             matrix_comparisons(ctx, entry, EQ_8_9, &[("Kff", "Kff"), ("K", "K")], |_, _, _| true),
         ),
-    )
-    .deviation(format!(
-        "{LONGITUDINAL_FROM_CHAIN} K(2,v) = 0.02011 against the printed 0.02008 (0.16 %) also with the printed model; every other lateral gain matches to four figures."
     ))
+    .with_evidence(Evidence::PrintedArithmetic, printed_model_control(ctx, entry))
+    .deviation(LONGITUDINAL_FROM_CHAIN)
+    .note(control_note(ctx, entry))
     .note(format!(
         "Designed on Eq 8-2 at I = 0 with L_r, N_p sign-corrected (E8.1–E8.4, E8.6). CARE residual ‖AᵀX + XA − XBR⁻¹BᵀX + Q‖_F = {}, max Re λ of the design loop {} /s and of the PC closed loop of Eq 8-10 (p = 5, Kronecker gains) {} /s (ch8_lqr_design, ch8_closed_loop_eigenvalues).",
         design("care_residual_norm"),
@@ -154,6 +198,7 @@ fn prose_8_model(ctx: &Context, id: &str) -> Assessment {
     let terms = order.map(|p| p + 1.0);
     let distribution = |k: &str| model.and_then(|v| v["parameter"]["distribution"][k].as_f64());
     Assessment::new(&[EQ_8_2.id(), VEHICLE.name()])
+        .evidence(Evidence::InputEcho)
         .with(ctx.compare_values(
             id,
             &[
@@ -186,6 +231,12 @@ fn prose_8_collision(ctx: &Context, id: &str) -> Assessment {
     let (kept, ignored) = (count(YesNo::Yes), count(YesNo::No));
     Assessment::new(&[screening.id()])
         .with(ctx.compare_values(id, &[("obstacles_kept", kept)], Tolerance::default()))
+        .evidence(Evidence::InputEcho)
+        .finding(
+            "The mission probabilities of Tables 8-1/8-2 cannot be reproduced: the mission geometry, heading command and initial-condition distributions are given only through figure axes and a few bounds.",
+            "Chapter 8's numbers can be compared only in their structure; ours are computed on reconstructed missions (data/missions/*.yaml) and checked against their own Monte Carlo.",
+        )
+        .note("The reconstructed geometry (data/missions/collision.yaml) places the boxes so that three are kept: the count is an input echo.")
         .note(format!(
             "Screening (mean ± kσ envelope, then P(zone | x_POI) against the mission's threshold) keeps {} no-fly zones and ignores {} (printed \"the two remaining obstacles are ignored\").",
             dash_or(kept, |v| v.to_string()),
@@ -367,6 +418,112 @@ fn monte_carlo_note(ctx: &Context, mc: &MonteCarloIds) -> String {
         "Monte Carlo of the same model ({table}, the dissertation has none): Algorithm 7.2 lies inside the Monte Carlo confidence interval for {} of {} decided probabilities; the PC-surrogate column shows how much of the difference is the two-moment Gaussian reconstruction rather than the PC model.",
         decided.iter().filter(|b| **b).count(),
         decided.len()
+    )
+}
+
+/// The sign-corrected lateral modes at I = 0, for the report's modes table.
+fn with_lateral_modes(ctx: &Context, mut a: Assessment) -> Assessment {
+    for r in our_rows(ctx, &LATERAL_MODES).unwrap_or_default() {
+        if r.signs == "corrected" && r.eigenvalue_im_rad_s >= 0.0 {
+            a = a.mode(
+                "lateral (corrected L_r, N_p)",
+                "Eq 8-2, I = 0",
+                r.eigenvalue_re_per_s,
+                r.eigenvalue_im_rad_s,
+            );
+        }
+    }
+    a
+}
+
+/// The physical LQR closed loop, for the report's modes table.
+fn with_closed_loop_modes(ctx: &Context, mut a: Assessment) -> Assessment {
+    for r in our_rows(ctx, &CLOSED_LOOP_EIGENVALUES).unwrap_or_default() {
+        if r.closed_loop == "physical" && r.eigenvalue_im_rad_s >= 0.0 {
+            a = a.mode(
+                "LQR closed loop",
+                "Eq 8-2 at I = 0 with the Eq 8-9 gains",
+                r.eigenvalue_re_per_s,
+                r.eigenvalue_im_rad_s,
+            );
+        }
+    }
+    a
+}
+
+/// The corrected text of printed item `item` of `entry` where a number
+/// erratum corrects it, else `printed`.
+fn corrected_text(ctx: &Context, entry: &str, item: &str, printed: &str) -> String {
+    ctx.errata()
+        .find(|e| e.kind == ErratumKind::Number && e.entry == entry && e.item == item)
+        .map_or_else(|| printed.to_owned(), |e| e.corrected.clone())
+}
+
+/// Eq 8-9 designed on the printed Eq 8-2 (with E8.3/E8.4) and Eq 8-8: all
+/// 30 gains against the printed digits (named `… (printed-model control)`).
+fn printed_model_control(ctx: &Context, entry: &PublishedEntry) -> Vec<Comparison> {
+    let (Some(controller), Some(eq_8_2), Some(eq_8_8)) = (
+        ctx.decode(&CONTROLLER),
+        ctx.published(EQ_8_2.id()),
+        ctx.published("eq_8_8"),
+    ) else {
+        return Vec::new();
+    };
+    if controller.design_model != DesignModel::ParametricMean {
+        return Vec::new();
+    }
+    let vehicle = &controller.vehicle;
+    let plant = vehicle.model.model.at(vehicle.turbulence_mean_pct);
+    let corrected = |item: &str, text: &str| corrected_text(ctx, EQ_8_2.id(), item, text);
+    let Some(gains) = gains_from_printed_model(
+        &plant,
+        &controller.gains.tracked_state,
+        eq_8_2,
+        eq_8_8,
+        corrected,
+    ) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for (symbol, rows) in [
+        ("Kff", entry.matrices.get("Kff")),
+        ("K", entry.matrices.get("K")),
+    ] {
+        for (i, row) in rows.into_iter().flatten().enumerate() {
+            for (j, printed) in row.iter().enumerate() {
+                let (item, ours) = if symbol == "Kff" {
+                    (format!("Kff({})", i + 1), gains.kff.get(i).copied())
+                } else {
+                    let state = entry.states.get(j).map_or("", String::as_str);
+                    let ours =
+                        (i < gains.k.nrows() && j < gains.k.ncols()).then(|| gains.k[(i, j)]);
+                    (format!("K({},{state})", i + 1), ours)
+                };
+                out.extend(
+                    ctx.compare(&entry.id, &item, printed, ours, Tolerance::default())
+                        .map(|mut c| {
+                            c.item = format!("{item} (printed-model control)");
+                            c
+                        }),
+                );
+            }
+        }
+    }
+    out
+}
+
+/// How many of the printed gains the printed model gives.
+fn control_note(ctx: &Context, entry: &PublishedEntry) -> String {
+    let control = printed_model_control(ctx, entry);
+    let within = control.iter().filter(|c| c.within).count();
+    let worst = control
+        .iter()
+        .max_by(|a, b| a.relative_difference.total_cmp(&b.relative_difference));
+    format!(
+        "Printed-model control: designed on the printed Eq 8-2 (L_r, N_p sign-corrected) with the printed Q and R, {within} of {} gains round to the printed digits; the largest difference is {} ({}).",
+        control.len(),
+        worst.map_or("–".into(), |c| format!("{:.3} %", 100.0 * c.relative_difference)),
+        worst.map_or("–", |c| c.item.as_str()),
     )
 }
 

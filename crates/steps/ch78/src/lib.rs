@@ -9,6 +9,7 @@ pub mod lqr;
 pub mod path_evaluation;
 mod path_figures;
 pub mod path_monte_carlo;
+pub mod printed_control;
 
 pub use assess::assess;
 pub use lateral_model::{LateralModel, LateralVehicle};

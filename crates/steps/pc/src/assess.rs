@@ -28,6 +28,10 @@ quadrature and exact triple products, chosen by pc_expand's `family` parameter (
         "prose_5_example_modes" => Assessment::new(&[FIG_5_5.id(), FIG_5_6.id()]).note(
             "Mode labels of the unidentified example system. Our Figs 5-5 and 5-6 show the modes with the same numbers \
 (7 and 11, 3 and 6) of our expansion: phugoid modes for Fig 5-5, short-period modes for Fig 5-6.",
+        )
+        .finding(
+            "The example system of Chapter 5 (Figs 5-1…5-6, the 3-of-100 Monte Carlo check) is never identified in the text.",
+            "Its figures and numbers cannot be reproduced, only illustrated: ours use the Eq 6-40 expansion, so they agree in kind, not in value.",
         ),
         _ if [FIG_5_1, FIG_5_2, FIG_5_3, FIG_5_4, FIG_5_5, FIG_5_6]
             .iter()

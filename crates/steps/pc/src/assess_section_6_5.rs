@@ -13,7 +13,7 @@ use mavpc_engine::TableId;
 use mavpc_published::PublishedEntry;
 use mavpc_render::tables::format_significant;
 use mavpc_report::assess::{
-    figure, nearest_branch_deg, printed_cell, short, worst_absolute, Assessment,
+    figure, nearest_branch_deg, printed_cell, short, worst_absolute, Assessment, Evidence,
 };
 use mavpc_report::comparison::{Printed, Tolerance};
 use mavpc_report::context::{Comparison, Context};
@@ -180,7 +180,43 @@ variant its accuracy as an approximation, 2 % (short-period magnitudes), 7 % (ph
 unrounded speed behind the printed tables.",
         );
     }
-    a.with(c.own).with(c.standard).with(c.variant)
+    a = with_best_fit_calibration(a, settings.as_ref());
+    if table == 0 {
+        a = with_shift_finding(a, settings.as_ref());
+    }
+    a.with(c.own)
+        .with(c.standard)
+        .with_evidence(Evidence::Fitted, c.variant)
+}
+
+/// The as-published variant's centre and spread are least-squares fits to
+/// Tables 6-1…6-4: a calibration of every item compared with that variant.
+fn with_best_fit_calibration(a: Assessment, s: Option<&ExpansionSettings>) -> Assessment {
+    let Some(s) = s else {
+        return a;
+    };
+    a.calibration(
+        format!(
+            "pc_expand.best_fit_mean_pct = {} % and best_fit_std_pct = {} % (the as-published variant)",
+            short(s.best_fit_mean_pct),
+            short(s.best_fit_std_pct)
+        ),
+        "the 72 printed numbers of Tables 6-1…6-4 (least squares on log ratios and phases); its comparisons with them are fitted",
+    )
+}
+
+/// The finding the shifted intensity supports, on the front page.
+fn with_shift_finding(a: Assessment, s: Option<&ExpansionSettings>) -> Assessment {
+    let Some(s) = s else {
+        return a;
+    };
+    a.finding(
+        format!(
+            "The printed expanded-system columns of Tables 6-1…6-4 (and Figs 6-13…6-21) are not those of I ~ N(3.5 %, 1 %): no standard expansion gives them, and they sit where an intensity centred near {} % lies (3.5 % counted twice).",
+            short(s.intensity_mean_pct + s.best_fit_mean_pct)
+        ),
+        "Every Section 6.5 statistic describes a vehicle at about twice the stated mean turbulence; ours are given for the stated distribution, with the fitted variant beside them for comparison only.",
+    )
 }
 
 /// One printed mode-shape table against ours.
@@ -356,8 +392,15 @@ fn theta_phases(ctx: &Context, entry: &PublishedEntry) -> Assessment {
             sign_pattern(&our_phases)
         ));
     }
-    Assessment::new(&[STANDARD.theta_phases.id(), AS_PUBLISHED.theta_phases.id()])
-        .with(comparisons)
+    let (variant, standard): (Vec<Comparison>, Vec<Comparison>) = comparisons
+        .into_iter()
+        .partition(|c| c.item.contains("as-published variant"));
+    with_best_fit_calibration(
+        Assessment::new(&[STANDARD.theta_phases.id(), AS_PUBLISHED.theta_phases.id()]),
+        expansion_settings(ctx).as_ref(),
+    )
+        .with(standard)
+        .with_evidence(Evidence::Fitted, variant)
         .not_reproducible(format!(
             "In any separable expansion θ_k/θ_0 = φ_k(node)/⟨φ_k²⟩ is real, so every phase is exactly 0° or 180° (ours, both \
 conventions: within {}° of a multiple of 180°); the printed −0.5°, −3.4°, 145.7° and the like cannot occur, and are themselves \
