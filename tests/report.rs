@@ -200,11 +200,13 @@ fn the_summary_tallies_are_those_of_the_machine_readable_twin() {
         column(&r.items, "evidence"),
         column(&r.items, "headline"),
     );
-    for (class, h) in classes.iter().zip(&headline) {
+    let values = column(&r.items, "values");
+    for ((class, h), n) in classes.iter().zip(&headline).zip(&values) {
+        let expected = HEADLINE.contains(class) && *n != "0";
         assert_eq!(
             *h == "yes",
-            HEADLINE.contains(class),
-            "{class}: headline {h}"
+            expected,
+            "{class} with {n} values: headline {h}"
         );
     }
     let distinct: BTreeSet<&str> = verdicts.iter().copied().collect();

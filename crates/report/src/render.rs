@@ -245,7 +245,7 @@ fn evidence_section(out: &mut String) {
 /// item and value by evidence class, the claims, and per chapter.
 fn summary(out: &mut String, items: &[ItemReport]) {
     out.push_str("<a id=\"summary\"></a>\n\n## Summary\n\n");
-    out.push_str("Headline: the items whose evidence is independent or arithmetic on printed numbers.\n\n| verdict | headline items | all items |\n|---|---|---|\n");
+    out.push_str("Headline: the items that compare numbers and whose evidence is independent or arithmetic on printed numbers.\n\n| verdict | headline items | all items |\n|---|---|---|\n");
     for (label, headline, all) in verdict_counts(items) {
         let _ = writeln!(out, "| {label} | {headline} | {all} |");
     }
@@ -281,9 +281,10 @@ fn summary(out: &mut String, items: &[ItemReport]) {
     }
 }
 
-/// Whether an item counts in the headline.
+/// Whether an item counts in the headline: it compares numbers, and its
+/// evidence is independent or arithmetic on printed numbers.
 pub fn in_headline(item: &ItemReport) -> bool {
-    item.assessment.item_evidence().in_headline()
+    !item.assessment.comparisons.is_empty() && item.assessment.item_evidence().in_headline()
 }
 
 /// One evidence class: items of that class, values compared under it and

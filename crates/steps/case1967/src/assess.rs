@@ -3,33 +3,27 @@
 //! `case1967_runs`).
 //!
 //! Tolerances: the rebuilt Table I is transcribed, so it is compared to the
-//! printed digits. Case's roots, mode characteristics and filter figures are
-//! his own arithmetic from a Table I printed to two or three figures; one
-//! parameter at a time, Table I's printed precision moves the roots by up to
-//! about 1 %, so roots and Table II are compared to 1.5 % and the quartic
-//! coefficients (three printed figures) to 0.5 %.
+//! printed digits. Case's roots, quartic and Table II are his own arithmetic
+//! on a Table I printed to two or three figures: they are compared within the
+//! range the rounding of the printed Table I allows ([`crate::rounding`]);
+//! Table IV's rate rows within the range of the printed filter figures and
+//! k0m.
 
+use crate::case1967_model::Case1967ModelArtifact;
 use crate::case1967_model::{
     FIG_1, FIG_2, FILTER_RMS, LATERAL_QUARTIC, LATERAL_ROOTS, TABLE_1, TABLE_2, TABLE_3, TABLE_4,
 };
 use crate::case1967_runs::{
     CLAIMS, ETA, ETA_FIGURES, EXTRA_LENGTH, FIG_13, FIG_14, FIG_4, FIG_5, FIG_6,
 };
+use crate::rounding::{rounding_ranges, OUTPUTS};
 use mavpc_case1967::data::serde_name;
 use mavpc_case1967::statistics::Measure;
 use mavpc_published::PublishedEntry;
 use mavpc_render::tables::format_significant;
 use mavpc_report::assess::{printed_cell, Assessment, ClaimVerdict, Evidence};
-use mavpc_report::comparison::Tolerance;
+use mavpc_report::comparison::{Interval, Printed, Tolerance};
 use mavpc_report::context::{Comparison, Context};
-
-/// Case's roots and Table II against the model (see the module doc).
-const ROOTS: Tolerance = Tolerance::Relative(0.015);
-/// Case's quartic coefficients, printed to three figures.
-const QUARTIC: Tolerance = Tolerance::Relative(0.005);
-/// Table IV's α̇_g and p̂_g entries are 12.2·k0·σ̂ and 6.94·k0·σ̂ with Case's
-/// rounded filter figures (±0.4 %); the filters give 12.17 and 6.924.
-const FROM_ROUNDED_FILTER_FIGURE: Tolerance = Tolerance::Relative(0.005);
 
 /// The variant set and measure whose claims the report quotes: the first
 /// variant set of `case1967_runs` (the figures' one) and Case's own circuit.
@@ -41,20 +35,7 @@ pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
     Some(match id {
         _ if TABLE_1.is(id) => table_1(ctx, entry),
         "case1967_prose_lateral_roots" => lateral_roots(ctx, entry),
-        _ if TABLE_2.is(id) => Assessment::new(&[TABLE_2.id()])
-            .with(ctx.compare_table(
-                id,
-                TABLE_2,
-                &[("mode", "mode"), ("quantity", "quantity")],
-                &[
-                    ("aircraft_1_asec", "aircraft_1_asec"),
-                    ("aircraft_1_s", "aircraft_1_s"),
-                    ("aircraft_2_asec", "aircraft_2_asec"),
-                    ("aircraft_2_s", "aircraft_2_s"),
-                ],
-                ROOTS,
-            ))
-            .note("Compared to 1.5 %: Case's entries are his arithmetic from a Table I printed to two or three figures. The Aircraft 1 Dutch-roll half-life follows the printed root −0.00815, which the report's own quartic contradicts (erratum EC.1); seconds are airseconds × t* with Table I's t* (0.262 s, 0.168 s)."),
+        _ if TABLE_2.is(id) => table_2(ctx, entry),
         _ if TABLE_3.is(id) => Assessment::new(&[TABLE_3.id()])
             .with(ctx.compare_table(
                 id,
@@ -89,7 +70,7 @@ fn compare_aircraft_rows(
     entry: &PublishedEntry,
     ours: impl Fn(&str) -> Option<[f64; 2]>,
     rows: &[(&str, &str)],
-    tolerance: Tolerance,
+    tolerance: impl Fn(&str, usize) -> Tolerance,
 ) -> Vec<Comparison> {
     let mut out = Vec::new();
     for (printed_row, our_row) in rows {
@@ -102,7 +83,7 @@ fn compare_aircraft_rows(
                 &format!("{printed_row}: {column}"),
                 text,
                 ours(our_row).map(|v| v[i]),
-                tolerance,
+                tolerance(printed_row, i),
             ));
         }
     }
@@ -139,7 +120,7 @@ fn table_1(ctx: &Context, entry: &PublishedEntry) -> Assessment {
     Assessment::new(&[TABLE_1.id()])
         .evidence(Evidence::InputEcho)
         .with(plain)
-        .with(compare_aircraft_rows(ctx, entry, ours, &whole, Tolerance::default()))
+        .with(compare_aircraft_rows(ctx, entry, ours, &whole, |_, _| Tolerance::default()))
         .note("The C_L-dependent (whole) derivatives are compared as text in case1967_table_1 (constant, C_L and C_L² coefficients); Aircraft 1's C_l_r' intercept is +0.01 in the rebuild (the OCR's −0.01 would give C_l_r = 0.105, not the 0.125 printed in the same table, and a spiral root −0.0017 against the printed −0.00073).")
         .deviation("Aircraft 1's C_l_alpha_r prints as −0.92; the rebuild uses +0.92 = 0.23 × C_Lα, the sign of the positive C_L slope of the printed C_l_r' (Aircraft 2: +0.18 × 2.6 = +0.47), by the rule C_α· = b·C_Lα that every other cross-coupling derivative of Table I obeys. No eigenvalue checks it, so the sign stays a variant switch of case1967_runs (`clar_reading: as_printed`).")
 }
@@ -175,20 +156,114 @@ fn lateral_roots(ctx: &Context, entry: &PublishedEntry) -> Assessment {
             named.push((format!("{prefix}_{name}"), part));
         }
     }
-    let named: Vec<(&str, Option<f64>)> = named.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let ranges = rounding(ctx);
+    let range = |aircraft: usize, output: &str| {
+        let k = OUTPUTS.iter().position(|o| *o == output)?;
+        ranges.as_ref()?.get(aircraft)?.get(k).copied()
+    };
+    let mut comparisons = Vec::new();
+    for (name, ours) in &named {
+        let aircraft = usize::from(!name.starts_with("a1_"));
+        let tolerance =
+            range(aircraft, &name[3..]).map_or_else(Tolerance::default, Tolerance::InputRounding);
+        comparisons.extend(ctx.compare_values(&entry.id, &[(name.as_str(), *ours)], tolerance));
+    }
+    for (name, ours) in [
+        ("a1_quartic_c3", quartic.map(|q| q.c1)),
+        ("a1_quartic_c2", quartic.map(|q| q.c2)),
+        ("a1_quartic_c1", quartic.map(|q| q.c3)),
+        ("a1_quartic_c0", quartic.map(|q| q.c4)),
+    ] {
+        let tolerance =
+            range(0, &name[3..]).map_or_else(Tolerance::default, Tolerance::InputRounding);
+        comparisons.extend(ctx.compare_values(&entry.id, &[(name, ours)], tolerance));
+    }
     Assessment::new(&[LATERAL_ROOTS.id(), LATERAL_QUARTIC.id()])
-        .with(ctx.compare_values(
-            &entry.id,
-            &[
-                ("a1_quartic_c3", quartic.map(|q| q.c1)),
-                ("a1_quartic_c2", quartic.map(|q| q.c2)),
-                ("a1_quartic_c1", quartic.map(|q| q.c3)),
-                ("a1_quartic_c0", quartic.map(|q| q.c4)),
-            ],
-            QUARTIC,
-        ))
-        .with(ctx.compare_values(&entry.id, &named, ROOTS))
-        .note("Case writes the quartic as (10k1)⁴ + 3.35(10k1)³ + 2.84(10k1)² + 7.01(10k1) + 0.0513; his c3 … c0 are our c1 … c4 of case1967_lateral_quartic. Roots at C_lφ = 0, control fixed.")
+        .with(comparisons)
+        .note("Case writes the quartic as (10k1)⁴ + 3.35(10k1)³ + 2.84(10k1)² + 7.01(10k1) + 0.0513; his c3 … c0 are our c1 … c4 of case1967_lateral_quartic. Roots at C_lφ = 0, control fixed. Each is compared within the range the rounding of the printed Table I allows (first-order propagation of every nonzero entry's half unit). That range holds the printed −0.00815 too: EC.1 rests on Case's own printed quartic, whose roots give −0.00949, not on Table I.")
+}
+
+/// The range of every [`OUTPUTS`] entry over the rounding of the printed
+/// Table I, per aircraft.
+fn rounding(ctx: &Context) -> Option<[Vec<Interval>; 2]> {
+    let model: Case1967ModelArtifact = ctx.artifact("case1967_model.model")?.decode().ok()?;
+    let printed = ctx.published(TABLE_1.id())?;
+    let range = |id: u8, column: &str| {
+        let j = printed.column(column).ok()?;
+        let cells: Vec<Printed> = printed
+            .rows
+            .iter()
+            .filter_map(|r| Printed::parse(r.get(j)?.as_deref()?))
+            .collect();
+        rounding_ranges(model.data.aircraft(id).ok()?, &model.data.variants, &cells)
+    };
+    Some([range(1, "aircraft_1")?, range(2, "aircraft_2")?])
+}
+
+/// Table II: every printed cell within the range Table I's rounding allows.
+fn table_2(ctx: &Context, entry: &PublishedEntry) -> Assessment {
+    let ranges = rounding(ctx);
+    let mut comparisons = Vec::new();
+    for row in &entry.rows {
+        let (Some(Some(mode)), Some(Some(quantity))) = (row.first(), row.get(1)) else {
+            continue;
+        };
+        for (aircraft, unit) in [(0, "asec"), (0, "s"), (1, "asec"), (1, "s")] {
+            let column = format!("aircraft_{}_{unit}", aircraft + 1);
+            let Some(text) = printed_cell_where(entry, row, &column) else {
+                continue;
+            };
+            let output = format!("{mode}, {quantity}: {unit}");
+            let range = OUTPUTS
+                .iter()
+                .position(|o| *o == output)
+                .and_then(|k| ranges.as_ref()?.get(aircraft)?.get(k).copied());
+            let ours = ctx.cell_where(TABLE_2, &[("mode", mode), ("quantity", quantity)], &column);
+            comparisons.extend(ctx.compare(
+                &entry.id,
+                &format!("{mode}, {quantity}: {column}"),
+                text,
+                ours,
+                range.map_or_else(Tolerance::default, Tolerance::InputRounding),
+            ));
+        }
+    }
+    Assessment::new(&[TABLE_2.id()])
+        .with(comparisons)
+        .note("Compared within the range the rounding of the printed Table I allows (see the lateral roots); the spiral half-lives are 1/|root| of a root near zero, so their first-order range is wide and only bounds them loosely. The Aircraft 1 Dutch-roll half-life follows the printed root −0.00815, which the report's own quartic contradicts (erratum EC.1); seconds are airseconds × t* with Table I's t* (0.262 s, 0.168 s).")
+}
+
+/// The printed cell of `column` in `row` of published table `entry`.
+fn printed_cell_where<'e>(
+    entry: &'e PublishedEntry,
+    row: &'e [Option<String>],
+    column: &str,
+) -> Option<&'e str> {
+    row.get(entry.column(column).ok()?)?.as_deref()
+}
+
+/// Table IV's σ_α̇g and σ_pg rows: 12.2·k0m·σ̂ and 6.94·k0m·σ̂ over the
+/// rounding of Case's printed filter figures and k0m (his σ̂ = σ/u0 is
+/// exact: 10/250; ×100 for volts).
+fn rate_rounding(ctx: &Context, entry: &PublishedEntry, row: &str, aircraft: usize) -> Tolerance {
+    let column = ["aircraft_1", "aircraft_2"][aircraft];
+    let name = if row.contains("alpha_g_dot") {
+        "alpha_g_dot_rms_per_k0_sigma"
+    } else {
+        "p_g_rms_per_k0_sigma"
+    };
+    let figure = ctx
+        .published("case1967_prose_filter_rms")
+        .and_then(|p| Interval::printed(&p.values.get(name)?.printed));
+    let k0m = printed_cell(entry, "k0m", column).and_then(Interval::printed);
+    let sigma = printed_cell(entry, "sigma_alpha_g", column).and_then(Printed::parse);
+    let volts = if row.starts_with('[') { 100.0 } else { 1.0 };
+    match (figure, k0m, sigma) {
+        (Some(f), Some(k), Some(s)) => {
+            Tolerance::InputRounding(f * k * Interval::exact(s.value * volts))
+        }
+        _ => Tolerance::default(),
+    }
 }
 
 fn table_4(ctx: &Context, entry: &PublishedEntry) -> Assessment {
@@ -196,17 +271,17 @@ fn table_4(ctx: &Context, entry: &PublishedEntry) -> Assessment {
         ("b/2 ft", "b/2 ft"),
         ("k0m", "k0m"),
         ("sqrt(k0m)", "sqrt(k0m)"),
-        ("sigma_p_g", "sigma_p_g (spectral level)"),
-        (
-            "[100 sigma_p_g] volts",
-            "[100 sigma_p_g] volts (spectral level)",
-        ),
     ];
     let rate = [
         ("sigma_alpha_g_dot", "sigma_alpha_g_dot"),
         (
             "[100 sigma_alpha_g_dot] volts",
             "[100 sigma_alpha_g_dot] volts",
+        ),
+        ("sigma_p_g", "sigma_p_g (spectral level)"),
+        (
+            "[100 sigma_p_g] volts",
+            "[100 sigma_p_g] volts (spectral level)",
         ),
     ];
     let rows = ctx.rows(&TABLE_4);
@@ -239,13 +314,16 @@ fn table_4(ctx: &Context, entry: &PublishedEntry) -> Assessment {
         ),
     ];
     Assessment::new(&[TABLE_4.id(), FILTER_RMS.id()])
-        .with(compare_aircraft_rows(ctx, entry, ours, &exact, Tolerance::default()))
-        .with(compare_aircraft_rows(ctx, entry, ours, &rate, FROM_ROUNDED_FILTER_FIGURE))
         .with_evidence(
             Evidence::InputEcho,
-            compare_aircraft_rows(ctx, entry, nominal, &nominal_rows, Tolerance::default()),
+            compare_aircraft_rows(ctx, entry, ours, &exact, |_, _| Tolerance::default()),
         )
-        .note("σ_α̇g and σ_pg rows compared to 0.5 %: Case computes them as 12.2·k0·σ̂ and 6.94·k0·σ̂ with his rounded figures; the filters give 12.17 and 6.924.")
+        .with(compare_aircraft_rows(ctx, entry, ours, &rate, |row, i| rate_rounding(ctx, entry, row, i)))
+        .with_evidence(
+            Evidence::InputEcho,
+            compare_aircraft_rows(ctx, entry, nominal, &nominal_rows, |_, _| Tolerance::default()),
+        )
+        .note("The σ_α̇g and σ_pg rows are Case's 12.2·k0m·σ̂ and 6.94·k0m·σ̂ (σ̂ = σ/u0 exactly): compared within the range of his printed filter figures and k0m; the filters give 12.17 and 6.924.")
         .note(format!(
             "Case lists σ_αg = σ/u0 (4.00 V), the nominal intensity, compared here with ours (an input echo: σ = 10 fps, u0 = 250 fps); the RMS the filter actually delivers is √{}·σ̂ = {} (his own σ_s² = 0.98 σ²).",
             variance_ratio.map_or("–".into(), |v| format_significant(v, 3)),

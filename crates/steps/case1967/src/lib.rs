@@ -7,6 +7,7 @@ mod assess;
 pub mod case1967_model;
 pub mod case1967_runs;
 mod figures;
+pub mod rounding;
 
 pub use assess::assess;
 pub use case1967_model::{Case1967Model, Case1967ModelArtifact};
