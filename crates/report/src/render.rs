@@ -117,6 +117,7 @@ pub fn markdown(ctx: &Context, items: &[ItemReport]) -> String {
     conventions_section(&mut out, ctx, items);
     caveats.section(&mut out);
     let results_dir = results_dir(ctx, items);
+    let mut shown = Shown::default();
     for ch in chapters(items) {
         let _ = writeln!(
             out,
@@ -125,7 +126,7 @@ pub fn markdown(ctx: &Context, items: &[ItemReport]) -> String {
             chapter_title(ch)
         );
         for item in items.iter().filter(|i| chapter_of(&i.entry.id) == ch) {
-            render_item(&mut out, ctx, item, &results_dir, &caveats);
+            render_item(&mut out, ctx, item, &results_dir, &caveats, &mut shown);
         }
     }
     errata_section(&mut out, ctx);
@@ -528,6 +529,7 @@ fn render_item(
     item: &ItemReport,
     results_dir: &str,
     caveats: &Caveats,
+    shown: &mut Shown,
 ) {
     let e = item.entry;
     let a = &item.assessment;
@@ -565,7 +567,7 @@ fn render_item(
         }
         _ => {}
     }
-    render_ours(out, ctx, &a.ours, results_dir);
+    render_ours(out, ctx, &a.ours, results_dir, (&e.id, shown));
     if compared > 0 {
         comparisons_block(out, a);
     }
@@ -637,9 +639,20 @@ fn is_structural_zero(c: &Comparison) -> bool {
     c.printed.value == 0.0 && c.ours == 0.0 && c.corrected.is_none()
 }
 
+/// The figures already drawn, with the item that drew them.
+#[derive(Default)]
+struct Shown(std::collections::BTreeMap<String, String>);
+
 /// Our artifacts for an item (their keys are in the appendix), and the
-/// figures themselves.
-fn render_ours(out: &mut String, ctx: &Context, ours: &[String], results_dir: &str) {
+/// figures themselves: each drawn once, under the first item that shows it
+/// (`at`: this item's id and the figures drawn so far).
+fn render_ours(
+    out: &mut String,
+    ctx: &Context,
+    ours: &[String],
+    results_dir: &str,
+    (id, shown): (&str, &mut Shown),
+) {
     let artifacts: Vec<(&String, &UpstreamArtifact)> = ours
         .iter()
         .filter_map(|name| Some((name, ctx.artifact(name)?)))
@@ -649,19 +662,25 @@ fn render_ours(out: &mut String, ctx: &Context, ours: &[String], results_dir: &s
         let _ = writeln!(out, "Ours: {}\n", names.join(", "));
     }
     for (name, a) in artifacts.iter().filter(|(_, a)| a.kind == "figure") {
-        if let Some(png) = a.published.iter().find(|p| p.ends_with(".png")) {
-            let caption = a
-                .value
-                .get("caption")
-                .and_then(|c| c.as_str())
-                .unwrap_or(name);
-            let _ = writeln!(
-                out,
-                "![{}]({})\n",
-                caption.replace(['[', ']'], ""),
-                relative(png, results_dir)
-            );
+        let Some(png) = a.published.iter().find(|p| p.ends_with(".png")) else {
+            continue;
+        };
+        if let Some(first) = shown.0.get(name.as_str()) {
+            let _ = writeln!(out, "Figure `{name}` is drawn under {}.\n", link(first));
+            continue;
         }
+        shown.0.insert((*name).clone(), id.to_owned());
+        let caption = a
+            .value
+            .get("caption")
+            .and_then(|c| c.as_str())
+            .unwrap_or(name);
+        let _ = writeln!(
+            out,
+            "![{}]({})\n",
+            caption.replace(['[', ']'], ""),
+            relative(png, results_dir)
+        );
     }
 }
 
