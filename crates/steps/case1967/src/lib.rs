@@ -8,6 +8,7 @@ mod bench;
 pub mod case1967_model;
 pub mod case1967_runs;
 mod figures;
+pub mod rounding;
 
 pub use assess::assess;
 pub use bench::{kernel_bench_case, program_bench_case};
