@@ -258,6 +258,10 @@ impl MeterLanes {
 
     /// Records one sample of deviations in every lane; `plain` after the
     /// burn-in.
+    #[allow(
+        clippy::needless_range_loop,
+        reason = "lanes index several arrays in lockstep"
+    )]
     #[inline(always)]
     fn record(&mut self, deviation: &VariableLanes, plain: bool) {
         let weight = self.circuit.weight();
@@ -284,6 +288,10 @@ impl MeterLanes {
         }
     }
 
+    #[allow(
+        clippy::needless_range_loop,
+        reason = "lanes index several arrays in lockstep"
+    )]
     fn record_batch(&mut self, deviation: &VariableLanes) {
         for (i, d) in deviation.iter().enumerate() {
             for l in 0..LANES {
@@ -394,6 +402,10 @@ impl Arm {
     }
 
     /// Freezes every lane not yet stopped that diverged at this step.
+    #[allow(
+        clippy::needless_range_loop,
+        reason = "lanes index several arrays in lockstep"
+    )]
     #[cold]
     fn stop_divergent(
         &mut self,
@@ -480,9 +492,12 @@ fn beyond_criteria(
 ) -> bool {
     let mut beyond = false;
     for (d, m) in deviation.iter().zip(mean) {
-        for l in 0..LANES {
-            beyond |= !(d[l].abs() <= criteria.max_abs_deviation)
-                | !(m[l].abs() <= criteria.max_abs_running_mean);
+        for (d, m) in d.iter().zip(m) {
+            let (d, m) = (d.abs(), m.abs());
+            beyond |= (d > criteria.max_abs_deviation)
+                | d.is_nan()
+                | (m > criteria.max_abs_running_mean)
+                | m.is_nan();
         }
     }
     beyond
