@@ -24,7 +24,7 @@ const LOCK_GRACE: std::time::Duration = std::time::Duration::from_secs(2);
 
 /// Part of every cache key; bump when artifact serialization, table or figure
 /// rendering changes for all steps at once.
-pub const ENGINE_KEY_VERSION: u32 = 3;
+pub const ENGINE_KEY_VERSION: u32 = 4;
 
 /// Hex BLAKE3 hash of `bytes`.
 pub fn hash_bytes(bytes: &[u8]) -> String {

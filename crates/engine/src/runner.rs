@@ -16,8 +16,8 @@ use super::config::{Pipeline, Source, StepInstance};
 use super::dag;
 use super::manifest;
 use super::progress::{Outcome, Reporter};
-use super::publish::{json_image, Layout};
-use super::step::{Input, InputFile, Inputs, StepContext};
+use super::publish::{self, json_image, Layout};
+use super::step::{Input, InputFile, Inputs, Publish, StepContext};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
@@ -198,6 +198,9 @@ impl<'p> Engine<'p> {
                 .values()
                 .all(|o| matches!(o, Outcome::Cached | Outcome::Ran { .. }));
         let manifest = manifest::write(self.pipeline, &cache, &records, complete)?;
+        if complete {
+            self.write_contact_sheet(&cache, &records)?;
+        }
         let outcomes = self
             .pipeline
             .order
@@ -542,6 +545,35 @@ impl<'p> Engine<'p> {
             inputs.slots.insert(binding.slot.clone(), resolved);
         }
         Ok(inputs)
+    }
+
+    /// Writes `paper_figures/README.md`, the contact sheet of every figure
+    /// in pipeline order (after a complete run only, so it lists them all).
+    fn write_contact_sheet(&self, cache: &Cache, records: &[Option<StepRecord>]) -> anyhow::Result<()> {
+        let mut entries = Vec::new();
+        for &i in &self.pipeline.order {
+            let (step, Some(record)) = (&self.pipeline.steps[i], &records[i]) else {
+                continue;
+            };
+            for spec in &step.outputs {
+                let Publish::Figure(id) = &spec.publish else {
+                    continue;
+                };
+                let bytes = cache.get(&record.artifacts[&spec.name].value)?;
+                entries.push(publish::SheetEntry {
+                    id: id.to_string(),
+                    step: step.name.clone(),
+                    figure: serde_json::from_slice(&bytes)?,
+                });
+            }
+        }
+        let dest = self.pipeline.figures_dir.join("README.md");
+        let bytes = publish::contact_sheet(&entries).into_bytes();
+        if std::fs::read(&dest).ok().as_deref() != Some(bytes.as_slice()) {
+            std::fs::create_dir_all(&self.pipeline.figures_dir)?;
+            cache.write_atomic(&dest, &bytes)?;
+        }
+        Ok(())
     }
 
     /// Copies a record's files to their published paths where they differ.

@@ -94,7 +94,8 @@ pub enum Publish {
     Table(String),
     /// `results/models/<id>.json` (a value artifact).
     Model(String),
-    /// `paper_figures/<id>.png` and `.svg` (a figure artifact).
+    /// `paper_figures/<id>.png` and `.svg`, with the figure's data and
+    /// description in `results/figures/<id>.csv` and `.json` (a figure artifact).
     Figure(String),
     /// `results/<relative path>` (a text or value artifact), e.g. `REPORT.md`.
     Results(String),

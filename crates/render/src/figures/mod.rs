@@ -6,10 +6,15 @@
 //! renders identically on a headless machine without system fonts, and the same
 //! figure always renders to the same bytes.
 
+pub mod check;
+pub mod layout;
 mod render;
 mod style;
+pub mod text;
 
+pub use check::{check, Finding, Rule};
 pub use render::{render_png, render_svg, RenderError};
+pub use text::format_number;
 
 use serde::{Deserialize, Serialize};
 
@@ -20,11 +25,26 @@ pub struct Figure {
     pub caption: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub footnote: Option<String>,
+    /// One line on how the figure compares with the publication's (for the
+    /// contact sheet, `paper_figures/README.md`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub comparison: Option<String>,
     /// Panels per row; panels fill the grid row by row.
     pub columns: usize,
     pub width_px: u32,
     pub height_px: u32,
     pub panels: Vec<Panel>,
+    /// What the caption implies the figure shows; the checker compares.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spec: Option<FigureSpec>,
+}
+
+/// The panel count and, per panel, the legend entries a figure's caption
+/// implies (e.g. "the five stable phugoid modes": five panels of one entry).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct FigureSpec {
+    pub panels: usize,
+    pub entries: Vec<usize>,
 }
 
 /// One set of axes.
@@ -35,6 +55,10 @@ pub struct Panel {
     pub y: Axis,
     pub series: Vec<Series>,
     pub legend: Legend,
+    /// Why data beyond the axes is left out (a zoom, a published frame); None:
+    /// every point lies on the axes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clipping: Option<String>,
 }
 
 /// An axis: label (with unit) and optional fixed range; automatic ranges pad
@@ -46,6 +70,10 @@ pub struct Axis {
     pub range: Option<[f64; 2]>,
     #[serde(default)]
     pub scale: Scale,
+    /// Whether a fixed range widens to cover the data (a published frame our
+    /// curves may leave: the frame when they fit it, else wider).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub cover: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -56,10 +84,14 @@ pub enum Scale {
     Log10,
 }
 
+/// Where the legend goes: a preferred corner (taken when it covers no data),
+/// or anywhere. The legend is never drawn over data: without a free place
+/// inside the axes it goes outside, right of them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Legend {
     #[default]
+    Auto,
     UpperRight,
     UpperLeft,
     LowerRight,
@@ -85,6 +117,7 @@ pub enum Dash {
     Solid,
     Dashed,
     Dotted,
+    DashDot,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -147,11 +180,31 @@ impl Figure {
         Self {
             caption: caption.into(),
             footnote: None,
+            comparison: None,
             columns,
             width_px: 480 * columns as u32 + 40,
             height_px: 360 * rows as u32 + 68,
             panels,
+            spec: None,
         }
+    }
+
+    /// Declares the panel count and the legend entries of each panel that the
+    /// caption implies (one count for every panel if `entries` has one).
+    pub fn declare(mut self, panels: usize, entries: &[usize]) -> Self {
+        let entries = if entries.len() == 1 {
+            vec![entries[0]; panels]
+        } else {
+            entries.to_vec()
+        };
+        self.spec = Some(FigureSpec { panels, entries });
+        self
+    }
+
+    /// One line on how this figure compares with the publication's.
+    pub fn comparing(mut self, line: impl Into<String>) -> Self {
+        self.comparison = Some(line.into());
+        self
     }
 
     pub fn with_footnote(mut self, footnote: impl Into<String>) -> Self {
@@ -172,7 +225,14 @@ impl Panel {
             y: Axis::new(y_label),
             series: Vec::new(),
             legend: Legend::default(),
+            clipping: None,
         }
+    }
+
+    /// Declares that data beyond the axes is left out on purpose, and why.
+    pub fn clipping(mut self, reason: impl Into<String>) -> Self {
+        self.clipping = Some(reason.into());
+        self
     }
 
     pub fn x_range(mut self, lo: f64, hi: f64) -> Self {
@@ -182,6 +242,20 @@ impl Panel {
 
     pub fn y_range(mut self, lo: f64, hi: f64) -> Self {
         self.y.range = Some([lo, hi]);
+        self
+    }
+
+    /// The published x range `lo…hi`, widened where the data leave it.
+    pub fn x_range_covering(mut self, lo: f64, hi: f64) -> Self {
+        self.x.range = Some([lo, hi]);
+        self.x.cover = true;
+        self
+    }
+
+    /// The published y range `lo…hi`, widened where the data leave it.
+    pub fn y_range_covering(mut self, lo: f64, hi: f64) -> Self {
+        self.y.range = Some([lo, hi]);
+        self.y.cover = true;
         self
     }
 
@@ -216,6 +290,7 @@ impl Axis {
             label: label.into(),
             range: None,
             scale: Scale::Linear,
+            cover: false,
         }
     }
 }
@@ -277,9 +352,78 @@ impl Series {
         self.dash = Dash::Dotted;
         self
     }
+
+    pub fn dash_dot(mut self) -> Self {
+        self.dash = Dash::DashDot;
+        self
+    }
 }
 
 fn zip_points(x: &[f64], y: &[f64]) -> Vec<[f64; 2]> {
     assert_eq!(x.len(), y.len(), "series x and y lengths differ");
     x.iter().zip(y).map(|(&a, &b)| [a, b]).collect()
+}
+
+/// The figure's data, one row per point per series (a heatmap: per grid
+/// point, with its value in `z`), so a reader can replot or diff it:
+/// `panel,series,label,kind,x,y,y_lower,y_upper,z`. Panels and series count
+/// from 1; empty cells are absent values.
+pub fn data_csv(fig: &Figure) -> String {
+    let mut out = String::from("panel,series,label,kind,x,y,y_lower,y_upper,z\n");
+    for (p, panel) in fig.panels.iter().enumerate() {
+        for (s, series) in panel.series.iter().enumerate() {
+            let label = csv_field(&text::plain(&series.label));
+            let mut row = |kind: &str, v: [Option<f64>; 5]| {
+                let cells: Vec<String> = v
+                    .iter()
+                    .map(|c| c.filter(|x| x.is_finite()).map(|x| x.to_string()).unwrap_or_default())
+                    .collect();
+                out.push_str(&format!("{},{},{label},{kind},{}\n", p + 1, s + 1, cells.join(",")));
+            };
+            data_rows(&series.kind, &mut row);
+        }
+    }
+    out
+}
+
+fn data_rows(kind: &SeriesKind, row: &mut impl FnMut(&str, [Option<f64>; 5])) {
+    match kind {
+        SeriesKind::Line { points } => points
+            .iter()
+            .for_each(|p| row("line", [Some(p[0]), Some(p[1]), None, None, None])),
+        SeriesKind::Markers { points, .. } => points
+            .iter()
+            .for_each(|p| row("markers", [Some(p[0]), Some(p[1]), None, None, None])),
+        SeriesKind::Band { x, lower, upper } => {
+            for ((&x, &lo), &hi) in x.iter().zip(lower).zip(upper) {
+                row("band", [Some(x), None, Some(lo), Some(hi), None]);
+            }
+        }
+        SeriesKind::ErrorBars { points } => points.iter().for_each(|p| {
+            row("error_bars", [Some(p[0]), Some(p[1]), Some(p[2]), Some(p[3]), None])
+        }),
+        SeriesKind::Rect { x, y, .. } => {
+            for (a, b) in [(x[0], y[0]), (x[1], y[0]), (x[1], y[1]), (x[0], y[1])] {
+                row("rect", [Some(a), Some(b), None, None, None]);
+            }
+        }
+        SeriesKind::Heatmap { x, y, z } => {
+            for (i, &yi) in y.iter().enumerate() {
+                for (j, &xj) in x.iter().enumerate() {
+                    let v = z.get(i).and_then(|r| r.get(j)).copied();
+                    row("heatmap", [Some(xj), Some(yi), None, None, v]);
+                }
+            }
+        }
+        SeriesKind::VLine { x } => row("vline", [Some(*x), None, None, None, None]),
+        SeriesKind::HLine { y } => row("hline", [None, Some(*y), None, None, None]),
+    }
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_owned()
+    }
 }

@@ -1,14 +1,18 @@
-//! Rendering a [`Figure`] with plotters; PNG and SVG share [`draw`].
+//! Drawing a [`Figure`] from its [`layout`](super::layout): plotters draws the
+//! SVG (axes, ticks, grid, and every element in pixel coordinates, clipped to
+//! the axes here); the PNG is that SVG rasterized by resvg, so strokes keep
+//! their width perpendicular to every segment, joins included, text is
+//! shaped (combining accents sit on their base), and both files show the same.
 
+use super::layout::{self, clip_segment, figure_layout, FigureLayout, PanelLayout, Rect};
 use super::style::{self, palette};
-use super::{Dash, Figure, Legend, Marker, Panel, Scale, Series, SeriesKind};
-use plotters::chart::SeriesAnno;
-use plotters::coord::ranged1d::{AsRangedCoord, Ranged, ValueFormatter};
-use plotters::coord::Shift;
-use plotters::element::{DashedPathElement, Drawable, PointCollection};
+use super::text;
+use super::{Dash, Figure, Marker, Panel, Scale, Series, SeriesKind};
+use plotters::coord::Shift as AreaShift;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
-use plotters_backend::{BackendCoord, DrawingErrorKind};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::FontTransform;
 
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
@@ -18,38 +22,83 @@ pub enum RenderError {
     Png { caption: String, message: String },
 }
 
-/// The figure as PNG bytes.
+/// The figure as PNG bytes: the SVG rasterized on white.
 pub fn render_png(fig: &Figure) -> Result<Vec<u8>, RenderError> {
-    style::ensure_font().map_err(|message| draw_error(fig, message))?;
-    let (w, h) = (fig.width_px, fig.height_px);
-    let mut rgb = vec![0u8; w as usize * h as usize * 3];
-    draw_and_present(
-        &BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area(),
-        fig,
-    )?;
-    let png_err = |e: png::EncodingError| RenderError::Png {
+    let svg = render_svg(fig)?;
+    let png_err = |message: String| RenderError::Png {
         caption: fig.caption.clone(),
-        message: e.to_string(),
+        message,
     };
+    let options = resvg::usvg::Options {
+        font_family: "DejaVu Sans".into(),
+        ..Default::default()
+    };
+    let resolvers = resvg::usvg::Resolvers {
+        font: &BundledFont,
+        ..Default::default()
+    };
+    let tree = resvg::usvg::Tree::from_str(&svg, &options, &resolvers)
+        .map_err(|e| png_err(e.to_string()))?;
+    let (w, h) = (fig.width_px, fig.height_px);
+    let mut pixmap = resvg::tiny_skia::Pixmap::new(w, h)
+        .ok_or_else(|| png_err(format!("cannot allocate {w}×{h} pixels")))?;
+    pixmap.fill(resvg::tiny_skia::Color::WHITE);
+    resvg::render(&tree, Default::default(), &mut pixmap.as_mut());
+    // Opaque on white, so the premultiplied RGBA is plain RGB.
+    let rgb: Vec<u8> = pixmap
+        .data()
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
     let mut out = Vec::new();
     {
         let mut encoder = png::Encoder::new(&mut out, w, h);
         encoder.set_color(png::ColorType::Rgb);
         encoder.set_depth(png::BitDepth::Eight);
-        let mut writer = encoder.write_header().map_err(png_err)?;
-        writer.write_image_data(&rgb).map_err(png_err)?;
+        let mut writer = encoder
+            .write_header()
+            .map_err(|e| png_err(e.to_string()))?;
+        writer
+            .write_image_data(&rgb)
+            .map_err(|e| png_err(e.to_string()))?;
     }
     Ok(out)
+}
+
+/// The bundled font as resvg's only font, for every family the SVG names
+/// (no system fonts: the PNG is the same on every machine).
+struct BundledFont;
+
+impl resvg::usvg::FontResolver for BundledFont {
+    fn select_font(&self, _: &resvg::usvg::Font) -> Option<resvg::usvg::FontKey> {
+        Some(resvg::usvg::FontKey(0))
+    }
+
+    fn select_fallback(
+        &self,
+        _: char,
+        _: &resvg::usvg::Font,
+        _: &[resvg::usvg::FontKey],
+    ) -> Option<resvg::usvg::FontKey> {
+        None
+    }
+
+    fn load(&self, _: resvg::usvg::FontKey) -> Option<resvg::usvg::FontData> {
+        Some(resvg::usvg::FontData::new(style::FONT_BYTES, 0))
+    }
 }
 
 /// The figure as an SVG document.
 pub fn render_svg(fig: &Figure) -> Result<String, RenderError> {
     style::ensure_font().map_err(|message| draw_error(fig, message))?;
+    let layout = figure_layout(fig);
     let mut svg = String::new();
-    draw_and_present(
-        &SVGBackend::with_string(&mut svg, (fig.width_px, fig.height_px)).into_drawing_area(),
-        fig,
-    )?;
+    {
+        let root =
+            SVGBackend::with_string(&mut svg, (fig.width_px, fig.height_px)).into_drawing_area();
+        draw(&root, fig, &layout).map_err(|e| draw_error(fig, e.to_string()))?;
+        root.present().map_err(|e| draw_error(fig, e.to_string()))?;
+    }
     Ok(svg)
 }
 
@@ -60,601 +109,497 @@ fn draw_error(fig: &Figure, message: String) -> RenderError {
     }
 }
 
-/// Draws the figure on `root` and presents it (writes the backend's output).
-fn draw_and_present<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    fig: &Figure,
-) -> Result<(), RenderError> {
-    draw(root, fig).map_err(|e| draw_error(fig, e.to_string()))?;
-    root.present().map_err(|e| draw_error(fig, e.to_string()))
-}
+type Area<'a> = DrawingArea<SVGBackend<'a>, AreaShift>;
+type DrawResult = Result<(), DrawingAreaErrorKind<std::io::Error>>;
 
-type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
-
-fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &Figure) -> DrawResult<DB> {
+fn draw(root: &Area, fig: &Figure, layout: &FigureLayout) -> DrawResult {
     root.fill(&WHITE)?;
-    // The caption as a title line, shrunk to fit the width (plotters does not wrap).
-    let title_px = 28u32;
-    let (head, root) = root.split_vertically(title_px);
-    let size = (fig.width_px as f64 / (0.56 * fig.caption.chars().count().max(1) as f64))
-        .clamp(9.0, style::TITLE_SIZE);
-    head.draw_text(
-        &fig.caption,
-        &(style::FONT_FAMILY, size).into_font().color(&BLACK),
-        (12, 7),
-    )?;
-    let body = match &fig.footnote {
-        Some(note) => {
-            let style = (style::FONT_FAMILY, style::FOOTNOTE_SIZE)
-                .into_font()
-                .color(&BLACK.mix(0.75));
-            let lines = wrap_words(&root, note, &style, fig.width_px.saturating_sub(24))?;
-            let line_px = (style::FOOTNOTE_SIZE * 1.4).round() as u32;
-            let foot_px = 28 + line_px * (lines.len().max(1) as u32 - 1);
-            let (body, foot) =
-                root.split_vertically(fig.height_px.saturating_sub(foot_px + title_px));
-            for (k, line) in lines.iter().enumerate() {
-                foot.draw_text(line, &style, (12, 6 + (line_px * k as u32) as i32))?;
-            }
-            body
-        }
-        None => root.clone(),
-    };
-    let columns = fig.columns.max(1);
-    let rows = fig.panels.len().div_ceil(columns).max(1);
-    let areas = body.margin(8, 8, 8, 8).split_evenly((rows, columns));
-    for (panel, area) in fig.panels.iter().zip(&areas) {
-        draw_panel(area, panel)?;
+    let title_line = text::line_height_px(style::TITLE_SIZE);
+    for (k, line) in layout.caption_lines.iter().enumerate() {
+        let y = layout::CAPTION_TOP + title_line * k as f64;
+        rich_text(root, line, (12.0, y), style::TITLE_SIZE, BLACK, Align::Left)?;
+    }
+    for (panel, pl) in fig.panels.iter().zip(&layout.panels) {
+        draw_panel(root, panel, pl)?;
+    }
+    let foot_line = text::line_height_px(style::FOOTNOTE_SIZE);
+    let grey = RGBColor(64, 64, 64);
+    for (k, line) in layout.footnote_lines.iter().enumerate() {
+        let y = layout.footnote_top + 4.0 + foot_line * k as f64;
+        rich_text(root, line, (12.0, y), style::FOOTNOTE_SIZE, grey, Align::Left)?;
     }
     Ok(())
 }
 
-/// Greedy word wrap of `text` into lines at most `width_px` wide in `style`
-/// (plotters draws a text on one line, however long).
-fn wrap_words<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    text: &str,
-    style: &TextStyle,
-    width_px: u32,
-) -> Result<Vec<String>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let mut lines: Vec<String> = Vec::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        let candidate = if line.is_empty() {
-            word.to_owned()
-        } else {
-            format!("{line} {word}")
-        };
-        if !line.is_empty() && area.estimate_text_size(&candidate, style)?.0 > width_px {
-            lines.push(std::mem::replace(&mut line, word.to_owned()));
-        } else {
-            line = candidate;
-        }
-    }
-    lines.push(line);
-    Ok(lines)
+#[derive(Clone, Copy, PartialEq)]
+enum Align {
+    Left,
+    Centre,
+    /// Rotated a quarter turn, read bottom to top, centred on the point.
+    Vertical,
 }
 
-fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) -> DrawResult<DB> {
-    let (x_lo, x_hi) = axis_range(panel, Extent::X);
-    let (y_lo, y_hi) = axis_range(panel, Extent::Y);
-    // Ticks of a log axis are never float noise around zero: span 0 turns
-    // the zero snapping of `tick_label` off (1e-11 on a 1e-12…1 axis).
-    let span = |lo: f64, hi: f64, scale: Scale| match scale {
-        Scale::Linear => hi - lo,
-        Scale::Log10 => 0.0,
+/// Draws marked-up `line` with its top at `at` (left end, or centre),
+/// run by run: sub- and superscripts smaller and shifted off the baseline.
+fn rich_text(
+    root: &Area,
+    line: &str,
+    at: (f64, f64),
+    size: f64,
+    color: RGBColor,
+    align: Align,
+) -> DrawResult {
+    let width = text::rich_width_px(line, size);
+    let mut advance = match align {
+        Align::Left => 0.0,
+        Align::Centre | Align::Vertical => -0.5 * width,
     };
-    let spans = [
-        span(x_lo, x_hi, panel.x.scale),
-        span(y_lo, y_hi, panel.y.scale),
-    ];
+    // Plotters puts a top-anchored text's baseline 0.76 em (of size / 1.24) down.
+    let baseline = |s: f64| 0.76 * s / 1.24;
+    for run in text::runs(line) {
+        let s = text::run_size(run.shift, size);
+        let drop = baseline(size) + text::run_drop_px(run.shift, size) - baseline(s);
+        let base = (style::FONT_FAMILY, s)
+            .into_font()
+            .color(&color)
+            .pos(Pos::new(HPos::Left, VPos::Top));
+        let (pos, font) = match align {
+            Align::Vertical => (
+                (at.0 + drop, at.1 - advance),
+                base.transform(FontTransform::Rotate270),
+            ),
+            _ => ((at.0 + advance, at.1 + drop), base),
+        };
+        root.draw_text(&run.text, &font, (pos.0.round() as i32, pos.1.round() as i32))?;
+        advance += text::width_px(&run.text, s);
+    }
+    Ok(())
+}
+
+fn draw_panel(root: &Area, panel: &Panel, pl: &PanelLayout) -> DrawResult {
+    let centre = 0.5 * (pl.area.x0 + pl.area.x1);
+    let line = text::line_height_px(layout::PANEL_TITLE_SIZE);
+    for (k, t) in pl.title_lines.iter().enumerate() {
+        let y = pl.area.y0 + 4.0 + line * k as f64;
+        rich_text(root, t, (centre, y), layout::PANEL_TITLE_SIZE, BLACK, Align::Centre)?;
+    }
+    draw_mesh(root, panel, pl)?;
+    let plot_area = pl.plot;
+    for (i, series) in panel.series.iter().enumerate() {
+        draw_series(root, series, i, pl, &plot_area)?;
+    }
+    // The frame on top of the data, as the axes' edge.
+    root.draw(&Rectangle::new(
+        [px(pl.plot.x0, pl.plot.y0), px(pl.plot.x1, pl.plot.y1)],
+        BLACK.mix(0.6).stroke_width(1),
+    ))?;
+    let x_mid = 0.5 * (pl.plot.x0 + pl.plot.x1);
+    let y_mid = 0.5 * (pl.plot.y0 + pl.plot.y1);
+    rich_text(root, &panel.x.label, (x_mid, pl.plot.y1 + 24.0), style::LABEL_SIZE, BLACK, Align::Centre)?;
+    rich_text(root, &panel.y.label, (pl.area.x0 + 2.0, y_mid), style::LABEL_SIZE, BLACK, Align::Vertical)?;
+    if let Some(bar) = &pl.colorbar {
+        draw_colorbar(root, panel, bar)?;
+    }
+    if let Some(legend) = &pl.legend {
+        draw_legend(root, panel, legend)?;
+    }
+    Ok(())
+}
+
+fn px(x: f64, y: f64) -> (i32, i32) {
+    (x.round() as i32, y.round() as i32)
+}
+
+/// Grid, ticks and tick labels, by plotters on exactly the layout's plot rectangle.
+fn draw_mesh(root: &Area, panel: &Panel, pl: &PanelLayout) -> DrawResult {
+    let area = root.clone().shrink(
+        px(pl.area.x0, pl.area.y0),
+        (pl.area.width().round() as u32, pl.area.height().round() as u32),
+    );
+    let mut builder = ChartBuilder::on(&area);
+    builder
+        .margin_top((pl.plot.y0 - pl.area.y0).round() as u32)
+        .margin_left(0)
+        .margin_right((pl.area.x1 - pl.plot.x1).round() as u32)
+        .margin_bottom(0)
+        .x_label_area_size((pl.area.y1 - pl.plot.y1).round() as u32)
+        .y_label_area_size((pl.plot.x0 - pl.area.x0).round() as u32);
+    let (x, y) = (pl.x.lo..pl.x.hi, pl.y.lo..pl.y.hi);
     match (panel.x.scale, panel.y.scale) {
-        (Scale::Linear, Scale::Linear) => draw_in(area, panel, x_lo..x_hi, y_lo..y_hi, spans),
-        (Scale::Log10, Scale::Linear) => {
-            draw_in(area, panel, (x_lo..x_hi).log_scale(), y_lo..y_hi, spans)
+        (Scale::Linear, Scale::Linear) => mesh(builder.build_cartesian_2d(x, y)?, pl),
+        (Scale::Log10, Scale::Linear) => mesh(builder.build_cartesian_2d(x.log_scale(), y)?, pl),
+        (Scale::Linear, Scale::Log10) => mesh(builder.build_cartesian_2d(x, y.log_scale())?, pl),
+        (Scale::Log10, Scale::Log10) => {
+            mesh(builder.build_cartesian_2d(x.log_scale(), y.log_scale())?, pl)
         }
-        (Scale::Linear, Scale::Log10) => {
-            draw_in(area, panel, x_lo..x_hi, (y_lo..y_hi).log_scale(), spans)
-        }
-        (Scale::Log10, Scale::Log10) => draw_in(
-            area,
-            panel,
-            (x_lo..x_hi).log_scale(),
-            (y_lo..y_hi).log_scale(),
-            spans,
-        ),
     }
 }
 
-fn draw_in<DB, X, Y>(
-    area: &DrawingArea<DB, Shift>,
-    panel: &Panel,
-    x: X,
-    y: Y,
-    spans: [f64; 2],
-) -> DrawResult<DB>
+fn mesh<X, Y>(mut chart: ChartContext<'_, SVGBackend<'_>, Cartesian2d<X, Y>>, pl: &PanelLayout) -> DrawResult
 where
-    DB: DrawingBackend,
-    X: AsRangedCoord<Value = f64>,
-    Y: AsRangedCoord<Value = f64>,
-    X::CoordDescType: ValueFormatter<f64>,
-    Y::CoordDescType: ValueFormatter<f64>,
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>
+        + plotters::coord::ranged1d::ValueFormatter<f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>
+        + plotters::coord::ranged1d::ValueFormatter<f64>,
 {
-    let mut chart = ChartBuilder::on(area)
-        .caption(&panel.title, (style::FONT_FAMILY, style::TITLE_SIZE))
-        .margin(6)
-        .x_label_area_size(44)
-        .y_label_area_size(64)
-        .build_cartesian_2d(x, y)?;
+    let (xs, ys) = (tick_step(&pl.x), tick_step(&pl.y));
+    let (xlog, ylog) = (pl.x.log, pl.y.log);
+    let fmt = move |v: f64, step: f64, log: bool| {
+        if log {
+            text::log_tick(v)
+        } else {
+            text::linear_tick(v, step)
+        }
+    };
     chart
         .configure_mesh()
-        .x_desc(panel.x.label.as_str())
-        .y_desc(panel.y.label.as_str())
-        .axis_desc_style((style::FONT_FAMILY, style::LABEL_SIZE))
         .label_style((style::FONT_FAMILY, style::TICK_SIZE))
         .light_line_style(BLACK.mix(0.04))
         .bold_line_style(BLACK.mix(0.12))
         .x_labels(7)
         .y_labels(7)
-        .x_label_formatter(&|v| tick_label(*v, spans[0]))
-        .y_label_formatter(&|v| tick_label(*v, spans[1]))
-        .draw()?;
-
-    let x_span = chart.x_range();
-    let y_span = chart.y_range();
-    let mut labelled = false;
-    for (i, series) in panel.series.iter().enumerate() {
-        labelled |= !series.label.is_empty();
-        draw_series(&mut chart, series, i, &x_span, &y_span)?;
-    }
-    if labelled {
-        if let Some(position) = legend_position(panel.legend) {
-            chart
-                .configure_series_labels()
-                .position(position)
-                .label_font((style::FONT_FAMILY, style::LEGEND_SIZE))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.4))
-                .draw()?;
-        }
-    }
-    Ok(())
+        .x_label_formatter(&|v| fmt(*v, xs, xlog))
+        .y_label_formatter(&|v| fmt(*v, ys, ylog))
+        .draw()
 }
 
-/// The legend handle of a drawn series (or the drawing error).
-type Drawn<'a, 'b, DB> =
-    Result<&'b mut SeriesAnno<'a, DB>, DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+/// The spacing of plotters' linear ticks for about 7 labels (1, 2, 5 × 10ⁿ),
+/// which fixes how many decimals every tick label of the axis gets.
+fn tick_step(axis: &layout::AxisMap) -> f64 {
+    let raw = (axis.hi - axis.lo).abs() / 7.0;
+    if raw <= 0.0 || !raw.is_finite() {
+        return 1.0;
+    }
+    let p = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|s| *s >= raw * 0.999)
+        .unwrap_or(10.0 * p)
+}
 
-/// Draws series number `index` of a panel whose axes span `x_span` × `y_span`
-/// (vertical and horizontal lines run across them) and gives it its legend entry.
-fn draw_series<'a, DB, X, Y>(
-    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
-    series: &Series,
-    index: usize,
-    x_span: &std::ops::Range<f64>,
-    y_span: &std::ops::Range<f64>,
-) -> DrawResult<DB>
-where
-    DB: DrawingBackend + 'a,
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
+fn stroke(color: RGBColor) -> ShapeStyle {
+    color.stroke_width(style::LINE_WIDTH)
+}
+
+/// Draws one series in pixel coordinates, clipped to the plot rectangle.
+fn draw_series(root: &Area, series: &Series, index: usize, pl: &PanelLayout, plot: &Rect) -> DrawResult {
     let color = palette(series.color.unwrap_or(index));
-    let stroke = ShapeStyle::from(&color).stroke_width(style::LINE_WIDTH);
-    let annotate = |anno: &mut SeriesAnno<'_, DB>| label_series(anno, series, color, stroke);
+    let to_px = |p: (f64, f64)| (pl.x.px(p.0), pl.y.px(p.1));
     match &series.kind {
         SeriesKind::Line { points } => {
-            let mut first = true;
-            for segment in finite_segments(points) {
-                let anno = draw_polyline(chart, segment, series.dash, stroke)?;
-                if first {
-                    annotate(anno);
-                    first = false;
-                }
-            }
+            let pts: Vec<(f64, f64)> = points.iter().map(|p| to_px((p[0], p[1]))).collect();
+            polyline(root, &pts, series.dash, color, plot)
         }
         SeriesKind::Markers { points, marker } => {
-            annotate(draw_markers(chart, points, *marker, color, stroke)?)
-        }
-        SeriesKind::Band { x, lower, upper } => {
-            let mut outline: Vec<(f64, f64)> = x.iter().zip(upper).map(|(&a, &b)| (a, b)).collect();
-            outline.extend(x.iter().zip(lower).rev().map(|(&a, &b)| (a, b)));
-            outline.retain(|p| p.0.is_finite() && p.1.is_finite());
-            annotate(chart.draw_series(std::iter::once(Polygon::new(
-                outline,
-                color.mix(0.22).filled(),
-            )))?);
+            for p in points {
+                let c = to_px((p[0], p[1]));
+                if c.0.is_finite() && c.1.is_finite() && plot.contains(c) {
+                    draw_marker(root, px(c.0, c.1), *marker, color)?;
+                }
+            }
+            Ok(())
         }
         SeriesKind::ErrorBars { points } => {
-            annotate(draw_error_bars(chart, points, color, stroke)?)
+            for p in points.iter().filter(|p| p.iter().all(|v| v.is_finite())) {
+                let bar = [to_px((p[0], p[2])), to_px((p[0], p[3]))];
+                polyline(root, &bar, Dash::Solid, color, plot)?;
+                let c = to_px((p[0], p[1]));
+                if plot.contains(c) {
+                    draw_marker(root, px(c.0, c.1), Marker::Circle, color)?;
+                }
+            }
+            Ok(())
         }
-        SeriesKind::Rect { x, y, filled } => {
-            let shape = if *filled {
-                color.mix(0.25).filled()
-            } else {
-                stroke
-            };
-            annotate(chart.draw_series(std::iter::once(Rectangle::new(
-                [(x[0], y[0]), (x[1], y[1])],
-                shape,
-            )))?);
+        SeriesKind::Band { .. } | SeriesKind::Rect { filled: true, .. } => {
+            let poly: Vec<(f64, f64)> = layout::outline(series).into_iter().map(to_px).collect();
+            let alpha = if matches!(series.kind, SeriesKind::Band { .. }) { 0.22 } else { 0.25 };
+            let clipped = clip_polygon(&poly, plot);
+            if clipped.len() >= 3 {
+                root.draw(&Polygon::new(
+                    clipped.iter().map(|p| px(p.0, p.1)).collect::<Vec<_>>(),
+                    color.mix(alpha).filled(),
+                ))?;
+            }
+            Ok(())
         }
-        SeriesKind::Heatmap { x, y, z } => annotate(draw_heatmap(chart, x, y, z)?),
+        SeriesKind::Rect { .. } => {
+            let mut poly: Vec<(f64, f64)> = layout::outline(series).into_iter().map(to_px).collect();
+            poly.push(poly[0]);
+            polyline(root, &poly, series.dash, color, plot)
+        }
+        SeriesKind::Heatmap { x, y, z } => draw_heatmap(root, pl, x, y, z),
         SeriesKind::VLine { x } => {
-            let (lo, hi) = (y_span.start, y_span.end);
-            annotate(draw_polyline(
-                chart,
-                vec![(*x, lo), (*x, hi)],
-                series.dash,
-                stroke,
-            )?);
+            let v = pl.x.px(*x);
+            polyline(root, &[(v, plot.y0), (v, plot.y1)], series.dash, color, plot)
         }
         SeriesKind::HLine { y } => {
-            let (lo, hi) = (x_span.start, x_span.end);
-            annotate(draw_polyline(
-                chart,
-                vec![(lo, *y), (hi, *y)],
-                series.dash,
-                stroke,
-            )?);
+            let v = pl.y.px(*y);
+            polyline(root, &[(plot.x0, v), (plot.x1, v)], series.dash, color, plot)
+        }
+    }
+}
+
+/// A polyline (non-finite points break it) clipped to `plot`, in `dash`.
+fn polyline(root: &Area, pts: &[(f64, f64)], dash: Dash, color: RGBColor, plot: &Rect) -> DrawResult {
+    for piece in clipped_pieces(pts, plot) {
+        for run in dash_runs(&piece, dash) {
+            if run.len() >= 2 {
+                root.draw(&PathElement::new(
+                    run.iter().map(|p| px(p.0, p.1)).collect::<Vec<_>>(),
+                    stroke(color),
+                ))?;
+            }
         }
     }
     Ok(())
 }
 
-/// The finite points of a marker series, each drawn as `marker`.
-fn draw_markers<'a, 'b, DB, X, Y>(
-    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
-    points: &[[f64; 2]],
-    marker: Marker,
-    color: RGBColor,
-    stroke: ShapeStyle,
-) -> Drawn<'a, 'b, DB>
-where
-    DB: DrawingBackend + 'a,
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    let pts: Vec<(f64, f64)> = points
-        .iter()
-        .filter(|p| p[0].is_finite() && p[1].is_finite())
-        .map(|p| (p[0], p[1]))
-        .collect();
+/// The parts of a polyline inside `r`, as continuous pieces.
+fn clipped_pieces(pts: &[(f64, f64)], r: &Rect) -> Vec<Vec<(f64, f64)>> {
+    let mut pieces: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut current: Vec<(f64, f64)> = Vec::new();
+    for w in pts.windows(2) {
+        let finite = |p: &(f64, f64)| p.0.is_finite() && p.1.is_finite();
+        let clipped = (finite(&w[0]) && finite(&w[1]))
+            .then(|| clip_segment(w[0], w[1], r))
+            .flatten();
+        match clipped {
+            Some((a, b)) => {
+                if current.last() != Some(&a) {
+                    if current.len() >= 2 {
+                        pieces.push(std::mem::take(&mut current));
+                    }
+                    current = vec![a];
+                }
+                current.push(b);
+            }
+            None => {
+                if current.len() >= 2 {
+                    pieces.push(std::mem::take(&mut current));
+                }
+                current.clear();
+            }
+        }
+    }
+    if current.len() >= 2 {
+        pieces.push(current);
+    }
+    pieces
+}
+
+/// The dash pattern (on, off, on, off… in pixels) of each line style.
+fn pattern(dash: Dash) -> &'static [f64] {
+    match dash {
+        Dash::Solid => &[],
+        Dash::Dashed => &[9.0, 5.0],
+        Dash::Dotted => &[2.0, 4.0],
+        Dash::DashDot => &[10.0, 4.0, 2.0, 4.0],
+    }
+}
+
+/// Splits a polyline into the drawn runs of its dash pattern, the pattern
+/// running on across vertices.
+fn dash_runs(pts: &[(f64, f64)], dash: Dash) -> Vec<Vec<(f64, f64)>> {
+    let pat = pattern(dash);
+    if pat.is_empty() {
+        return vec![pts.to_vec()];
+    }
+    let (mut k, mut left) = (0usize, pat[0]);
+    let mut runs = vec![vec![pts[0]]];
+    for w in pts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
+        let mut t = 0.0;
+        while len - t > left {
+            t += left;
+            let p = (a.0 + (b.0 - a.0) * t / len, a.1 + (b.1 - a.1) * t / len);
+            if k % 2 == 0 {
+                runs.last_mut().expect("a run").push(p);
+            } else {
+                runs.push(vec![p]);
+            }
+            k = (k + 1) % pat.len();
+            left = pat[k];
+        }
+        left -= len - t;
+        if k % 2 == 0 {
+            runs.last_mut().expect("a run").push(b);
+        }
+    }
+    runs.retain(|r| r.len() >= 2);
+    runs
+}
+
+/// Sutherland–Hodgman: the part of polygon `poly` inside `r`.
+fn clip_polygon(poly: &[(f64, f64)], r: &Rect) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = poly.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+    let edges: [(fn((f64, f64), &Rect) -> bool, usize, f64); 4] = [
+        (|p, r| p.0 >= r.x0, 0, r.x0),
+        (|p, r| p.0 <= r.x1, 0, r.x1),
+        (|p, r| p.1 >= r.y0, 1, r.y0),
+        (|p, r| p.1 <= r.y1, 1, r.y1),
+    ];
+    for (inside, axis, at) in edges {
+        let input = std::mem::take(&mut out);
+        for i in 0..input.len() {
+            let (cur, prev) = (input[i], input[(i + input.len() - 1) % input.len()]);
+            let cross = |a: (f64, f64), b: (f64, f64)| {
+                let (ca, cb) = if axis == 0 { (a.0, b.0) } else { (a.1, b.1) };
+                let t = (at - ca) / (cb - ca);
+                (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1))
+            };
+            match (inside(cur, r), inside(prev, r)) {
+                (true, true) => out.push(cur),
+                (true, false) => {
+                    out.push(cross(prev, cur));
+                    out.push(cur);
+                }
+                (false, true) => out.push(cross(prev, cur)),
+                (false, false) => {}
+            }
+        }
+    }
+    out
+}
+
+fn draw_marker(root: &Area, c: (i32, i32), marker: Marker, color: RGBColor) -> DrawResult {
     let s = style::MARKER_SIZE;
     match marker {
-        Marker::Circle => chart.draw_series(pts.iter().map(|&c| Circle::new(c, s, color.filled()))),
-        Marker::Cross => chart.draw_series(pts.iter().map(|&c| Cross::new(c, s, stroke))),
-        Marker::Triangle => chart.draw_series(
-            pts.iter()
-                .map(|&c| TriangleMarker::new(c, s + 1, color.filled())),
-        ),
-        Marker::Square => chart
-            .draw_series(pts.iter().map(|&c| {
-                EmptyElement::at(c) + Rectangle::new([(-s, -s), (s, s)], color.filled())
-            })),
+        Marker::Circle => root.draw(&Circle::new(c, s, color.filled())),
+        Marker::Cross => root.draw(&Cross::new(c, s, stroke(color))),
+        Marker::Triangle => root.draw(&TriangleMarker::new(c, s + 1, color.filled())),
+        Marker::Square => root.draw(&Rectangle::new(
+            [(c.0 - s, c.1 - s), (c.0 + s, c.1 + s)],
+            color.filled(),
+        )),
     }
 }
 
-/// Error bars `[x, y, lower, upper]`: a vertical bar from lower to upper and a
-/// circle at y, for every finite point.
-fn draw_error_bars<'a, 'b, DB, X, Y>(
-    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
-    points: &[[f64; 4]],
-    color: RGBColor,
-    stroke: ShapeStyle,
-) -> Drawn<'a, 'b, DB>
-where
-    DB: DrawingBackend + 'a,
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    let finite: Vec<[f64; 4]> = points
-        .iter()
-        .copied()
-        .filter(|p| p.iter().all(|v| v.is_finite()))
-        .collect();
-    chart.draw_series(
-        finite
-            .iter()
-            .map(|p| PathElement::new(vec![(p[0], p[2]), (p[0], p[3])], stroke)),
-    )?;
-    chart.draw_series(
-        finite
-            .iter()
-            .map(|p| Circle::new((p[0], p[1]), style::MARKER_SIZE, color.filled())),
-    )
+/// Side of a heatmap cell as drawn, in pixels: the field is interpolated
+/// bilinearly between grid points onto this finer grid (no blocky cells).
+const HEAT_CELL_PX: f64 = 4.0;
+
+/// The largest finite value of a field (the top of its colour scale).
+fn field_max(z: &[Vec<f64>]) -> f64 {
+    z.iter().flatten().copied().filter(|v| v.is_finite()).fold(0.0, f64::max)
 }
 
-/// Cells of `z` (rows along y, columns along x) coloured on the viridis scale
-/// from 0 to the largest finite value; empty and non-positive cells stay blank.
-fn draw_heatmap<'a, 'b, DB, X, Y>(
-    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
-    x: &[f64],
-    y: &[f64],
-    z: &[Vec<f64>],
-) -> Drawn<'a, 'b, DB>
-where
-    DB: DrawingBackend + 'a,
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    let z_max = z
-        .iter()
-        .flatten()
-        .copied()
-        .filter(|v| v.is_finite())
-        .fold(0.0_f64, f64::max);
-    let xe = cell_edges(x);
-    let ye = cell_edges(y);
+/// A scalar field on the viridis scale from 0 to its maximum, interpolated
+/// between grid points; cells at or below zero stay blank.
+fn draw_heatmap(root: &Area, pl: &PanelLayout, x: &[f64], y: &[f64], z: &[Vec<f64>]) -> DrawResult {
+    let z_max = field_max(z);
+    if z_max <= 0.0 || x.len() < 2 || y.len() < 2 {
+        return Ok(());
+    }
+    let (x0, x1) = (pl.x.px(x[0]).max(pl.plot.x0), pl.x.px(x[x.len() - 1]).min(pl.plot.x1));
+    let (ya, yb) = (pl.y.px(y[0]), pl.y.px(y[y.len() - 1]));
+    let (y0, y1) = (ya.min(yb).max(pl.plot.y0), ya.max(yb).min(pl.plot.y1));
     let mut cells = Vec::new();
-    for (i, row) in z.iter().enumerate().take(y.len()) {
-        for (j, &v) in row.iter().enumerate().take(x.len()) {
-            if v.is_finite() && z_max > 0.0 && v > 0.0 {
+    let mut cy = y0;
+    while cy < y1 {
+        let mut cx = x0;
+        while cx < x1 {
+            let (vx, vy) = (inverse(&pl.x, cx + 0.5 * HEAT_CELL_PX), inverse(&pl.y, cy + 0.5 * HEAT_CELL_PX));
+            let v = bilinear(x, y, z, vx, vy);
+            if v.is_finite() && v > 0.0 {
                 let c = ViridisRGB::get_color_normalized(v, 0.0, z_max);
-                cells.push(Rectangle::new(
-                    [(xe[j], ye[i]), (xe[j + 1], ye[i + 1])],
-                    c.filled(),
-                ));
+                let (ex, ey) = ((cx + HEAT_CELL_PX).min(x1), (cy + HEAT_CELL_PX).min(y1));
+                cells.push(Rectangle::new([px(cx, cy), px(ex, ey)], c.filled()));
             }
+            cx += HEAT_CELL_PX;
         }
+        cy += HEAT_CELL_PX;
     }
-    chart.draw_series(cells)
+    for cell in cells {
+        root.draw(&cell)?;
+    }
+    Ok(())
 }
 
-fn draw_polyline<'a, 'b, DB, X, Y>(
-    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
-    points: Vec<(f64, f64)>,
-    dash: Dash,
-    stroke: ShapeStyle,
-) -> Drawn<'a, 'b, DB>
-where
-    DB: DrawingBackend + 'a,
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    match dash {
-        Dash::Solid => chart.draw_series(LineSeries::new(points, stroke)),
-        Dash::Dashed => chart.draw_series(DashedLineSeries::new(points, 8, 5, stroke)),
-        Dash::Dotted => chart.draw_series(DashedLineSeries::new(points, 2, 4, stroke)),
-    }
-}
-
-/// Gives a series its legend entry (none for an empty label).
-fn label_series<DB: DrawingBackend>(
-    anno: &mut SeriesAnno<'_, DB>,
-    series: &Series,
-    color: RGBColor,
-    stroke: ShapeStyle,
-) {
-    if series.label.is_empty() {
-        return;
-    }
-    let (kind, dash) = (legend_kind(&series.kind), series.dash);
-    anno.label(series.label.as_str())
-        .legend(move |at| LegendSample {
-            at,
-            kind,
-            dash,
-            color,
-            stroke,
-        });
-}
-
-/// What a legend entry shows of its series.
-#[derive(Clone, Copy)]
-enum LegendKind {
-    Line,
-    Marker(Marker),
-    Fill,
-}
-
-fn legend_kind(kind: &SeriesKind) -> LegendKind {
-    match kind {
-        SeriesKind::Markers { marker, .. } => LegendKind::Marker(*marker),
-        SeriesKind::ErrorBars { .. } => LegendKind::Marker(Marker::Circle),
-        SeriesKind::Band { .. } | SeriesKind::Heatmap { .. } => LegendKind::Fill,
-        SeriesKind::Rect { filled: true, .. } => LegendKind::Fill,
-        _ => LegendKind::Line,
-    }
-}
-
-/// The legend sample of a series, drawn as the series is: dashed and dotted
-/// lines as dashes and dots (captions describe curves by line style), markers
-/// as their marker, bands as a swatch. An element of its own because plotters'
-/// legend closure must return one element type for every series.
-struct LegendSample {
-    at: (i32, i32),
-    kind: LegendKind,
-    dash: Dash,
-    color: RGBColor,
-    stroke: ShapeStyle,
-}
-
-impl<'a> PointCollection<'a, (i32, i32)> for &'a LegendSample {
-    type Point = &'a (i32, i32);
-    type IntoIter = std::iter::Once<&'a (i32, i32)>;
-    fn point_iter(self) -> Self::IntoIter {
-        std::iter::once(&self.at)
-    }
-}
-
-impl<DB: DrawingBackend> Drawable<DB> for LegendSample {
-    fn draw<I: Iterator<Item = BackendCoord>>(
-        &self,
-        mut pos: I,
-        backend: &mut DB,
-        dim: (u32, u32),
-    ) -> Result<(), DrawingErrorKind<DB::ErrorType>> {
-        const WIDTH: i32 = 22;
-        let Some((px, py)) = pos.next() else {
-            return Ok(());
-        };
-        let s = style::MARKER_SIZE;
-        let centre = [(px + WIDTH / 2, py)];
-        let line = [(px, py), (px + WIDTH, py)];
-        let (fill, stroke) = (self.color.filled(), self.stroke);
-        // Each sample delegates to the element the series itself uses, placed
-        // at backend coordinates.
-        match self.kind {
-            LegendKind::Marker(Marker::Circle) => {
-                Circle::new(centre[0], s, fill).draw(centre.into_iter(), backend, dim)
-            }
-            LegendKind::Marker(Marker::Cross) => {
-                Cross::new(centre[0], s, stroke).draw(centre.into_iter(), backend, dim)
-            }
-            LegendKind::Marker(Marker::Triangle) => {
-                TriangleMarker::new(centre[0], s + 1, fill).draw(centre.into_iter(), backend, dim)
-            }
-            LegendKind::Marker(Marker::Square) => {
-                let corners = [(centre[0].0 - s, py - s), (centre[0].0 + s, py + s)];
-                Rectangle::new(corners, fill).draw(corners.into_iter(), backend, dim)
-            }
-            LegendKind::Fill => {
-                let corners = [(px, py - 5), (px + WIDTH, py + 5)];
-                Rectangle::new(corners, self.color.mix(0.4).filled()).draw(
-                    corners.into_iter(),
-                    backend,
-                    dim,
-                )
-            }
-            // Dash and gap lengths in pixels, as `draw_polyline` draws them.
-            LegendKind::Line => match self.dash {
-                Dash::Solid => {
-                    PathElement::new(line.to_vec(), stroke).draw(line.into_iter(), backend, dim)
-                }
-                Dash::Dashed => {
-                    DashedPathElement::new(line, 8, 5, stroke).draw(line.into_iter(), backend, dim)
-                }
-                Dash::Dotted => {
-                    DashedPathElement::new(line, 2, 4, stroke).draw(line.into_iter(), backend, dim)
-                }
-            },
-        }
-    }
-}
-
-fn legend_position(legend: Legend) -> Option<SeriesLabelPosition> {
-    match legend {
-        Legend::UpperRight => Some(SeriesLabelPosition::UpperRight),
-        Legend::UpperLeft => Some(SeriesLabelPosition::UpperLeft),
-        Legend::LowerRight => Some(SeriesLabelPosition::LowerRight),
-        Legend::LowerLeft => Some(SeriesLabelPosition::LowerLeft),
-        Legend::Hidden => None,
-    }
-}
-
-/// Tick labels with at most 4 significant figures and no float noise (a tick
-/// within 1e-9 of the axis span from zero is zero).
-fn tick_label(v: f64, span: f64) -> String {
-    if v == 0.0 || v.abs() <= 1e-9 * span.abs() {
-        return "0".into();
-    }
-    let a = v.abs();
-    if !(1e-3..1e5).contains(&a) {
-        return format!("{v:.1e}");
-    }
-    let s = format!("{v:.4}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".into()
+/// The data value at pixel `p` of an axis.
+fn inverse(axis: &layout::AxisMap, p: f64) -> f64 {
+    let t = (p - axis.px_lo) / (axis.px_hi - axis.px_lo);
+    if axis.log {
+        10f64.powf(axis.lo.log10() + t * (axis.hi.log10() - axis.lo.log10()))
     } else {
-        s.to_owned()
+        axis.lo + t * (axis.hi - axis.lo)
     }
 }
 
-/// Splits a polyline at non-finite points.
-fn finite_segments(points: &[[f64; 2]]) -> Vec<Vec<(f64, f64)>> {
-    let mut segments = vec![Vec::new()];
-    for p in points {
-        if p[0].is_finite() && p[1].is_finite() {
-            segments.last_mut().expect("never empty").push((p[0], p[1]));
-        } else if !segments.last().expect("never empty").is_empty() {
-            segments.push(Vec::new());
-        }
-    }
-    segments.retain(|s| !s.is_empty());
-    segments
-}
-
-/// Cell boundaries half-way between grid points, extrapolated at the ends.
-fn cell_edges(c: &[f64]) -> Vec<f64> {
-    match c.len() {
-        0 => vec![],
-        1 => vec![c[0] - 0.5, c[0] + 0.5],
-        n => {
-            let mut e = Vec::with_capacity(n + 1);
-            e.push(c[0] - 0.5 * (c[1] - c[0]));
-            e.extend(c.windows(2).map(|w| 0.5 * (w[0] + w[1])));
-            e.push(c[n - 1] + 0.5 * (c[n - 1] - c[n - 2]));
-            e
-        }
-    }
-}
-
-#[derive(Clone, Copy)]
-enum Extent {
-    X,
-    Y,
-}
-
-/// The fixed range if given, else the data extent padded by 5 % (log axes:
-/// positive data only, padded by 10 % in ratio).
-fn axis_range(panel: &Panel, which: Extent) -> (f64, f64) {
-    let axis = match which {
-        Extent::X => &panel.x,
-        Extent::Y => &panel.y,
+/// Bilinear interpolation of `z` (rows along y) at (vx, vy); NaN outside the grid.
+fn bilinear(x: &[f64], y: &[f64], z: &[Vec<f64>], vx: f64, vy: f64) -> f64 {
+    let find = |c: &[f64], v: f64| -> Option<(usize, f64)> {
+        let ascending = c[c.len() - 1] >= c[0];
+        (0..c.len() - 1).find_map(|i| {
+            let (a, b) = (c[i], c[i + 1]);
+            let inside = if ascending { (a..=b).contains(&v) } else { (b..=a).contains(&v) };
+            inside.then(|| (i, if b == a { 0.0 } else { (v - a) / (b - a) }))
+        })
     };
-    if let Some([lo, hi]) = axis.range {
-        return (lo, hi);
-    }
-    let log = axis.scale == Scale::Log10;
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in panel.series.iter().flat_map(|s| series_values(s, which)) {
-        if v.is_finite() && (!log || v > 0.0) {
-            lo = lo.min(v);
-            hi = hi.max(v);
-        }
-    }
-    if !lo.is_finite() {
-        return if log { (0.1, 10.0) } else { (0.0, 1.0) };
-    }
-    if log {
-        return (lo / 1.1, hi * 1.1);
-    }
-    let span = hi - lo;
-    let pad = if span > 0.0 {
-        0.05 * span
-    } else {
-        0.5 * lo.abs().max(1.0)
+    let (Some((j, tx)), Some((i, ty))) = (find(x, vx), find(y, vy)) else {
+        return f64::NAN;
     };
-    (lo - pad, hi + pad)
+    let at = |r: usize, c: usize| z.get(r).and_then(|row| row.get(c)).copied().unwrap_or(f64::NAN);
+    let top = at(i, j) * (1.0 - tx) + at(i, j + 1) * tx;
+    let bottom = at(i + 1, j) * (1.0 - tx) + at(i + 1, j + 1) * tx;
+    top * (1.0 - ty) + bottom * ty
 }
 
-fn series_values(series: &Series, which: Extent) -> Vec<f64> {
-    let pick = |p: &[f64; 2]| match which {
-        Extent::X => p[0],
-        Extent::Y => p[1],
+/// The colour bar of a panel's heatmap: the viridis scale from 0 to the
+/// field's maximum, five labelled ticks, the heatmap's label as its title.
+fn draw_colorbar(root: &Area, panel: &Panel, bar: &Rect) -> DrawResult {
+    let Some((label, z_max)) = panel.series.iter().find_map(|s| match &s.kind {
+        SeriesKind::Heatmap { z, .. } => Some((s.label.as_str(), field_max(z))),
+        _ => None,
+    }) else {
+        return Ok(());
     };
-    match (&series.kind, which) {
-        (SeriesKind::Line { points } | SeriesKind::Markers { points, .. }, _) => {
-            points.iter().map(pick).collect()
-        }
-        (SeriesKind::Band { x, .. }, Extent::X) => x.clone(),
-        (SeriesKind::Band { lower, upper, .. }, Extent::Y) => {
-            lower.iter().chain(upper).copied().collect()
-        }
-        (SeriesKind::ErrorBars { points }, Extent::X) => points.iter().map(|p| p[0]).collect(),
-        (SeriesKind::ErrorBars { points }, Extent::Y) => {
-            points.iter().flat_map(|p| [p[2], p[3]]).collect()
-        }
-        (SeriesKind::Rect { x, .. }, Extent::X) => x.to_vec(),
-        (SeriesKind::Rect { y, .. }, Extent::Y) => y.to_vec(),
-        (SeriesKind::Heatmap { x, .. }, Extent::X) => cell_edges(x),
-        (SeriesKind::Heatmap { y, .. }, Extent::Y) => cell_edges(y),
-        (SeriesKind::VLine { x }, Extent::X) => vec![*x],
-        (SeriesKind::HLine { y }, Extent::Y) => vec![*y],
-        (SeriesKind::VLine { .. }, Extent::Y) | (SeriesKind::HLine { .. }, Extent::X) => vec![],
+    let steps = 64;
+    for k in 0..steps {
+        let t0 = k as f64 / steps as f64;
+        let t1 = (k + 1) as f64 / steps as f64;
+        let c = ViridisRGB::get_color_normalized(t0 + 0.5 / steps as f64, 0.0, 1.0);
+        let (ya, yb) = (bar.y1 - t0 * bar.height(), bar.y1 - t1 * bar.height());
+        root.draw(&Rectangle::new([px(bar.x0, yb), px(bar.x1, ya)], c.filled()))?;
     }
+    root.draw(&Rectangle::new([px(bar.x0, bar.y0), px(bar.x1, bar.y1)], BLACK.mix(0.6).stroke_width(1)))?;
+    for k in 0..=4 {
+        let t = k as f64 / 4.0;
+        let y = bar.y1 - t * bar.height();
+        root.draw(&PathElement::new(vec![px(bar.x1, y), px(bar.x1 + 4.0, y)], BLACK.stroke_width(1)))?;
+        let label = text::format_number(t * z_max, 2);
+        rich_text(root, &label, (bar.x1 + 6.0, y - 8.0), style::TICK_SIZE, BLACK, Align::Left)?;
+    }
+    let title = if label.is_empty() { "density" } else { label };
+    let mid = 0.5 * (bar.y0 + bar.y1);
+    rich_text(root, title, (bar.x1 + 52.0, mid), style::TICK_SIZE, BLACK, Align::Vertical)
+}
+
+/// The legend: an opaque box with a sample of each series drawn as the
+/// series is (line style, marker or swatch) and its label.
+fn draw_legend(root: &Area, panel: &Panel, legend: &layout::LegendBox) -> DrawResult {
+    let r = legend.rect;
+    root.draw(&Rectangle::new([px(r.x0, r.y0), px(r.x1, r.y1)], WHITE.filled()))?;
+    root.draw(&Rectangle::new([px(r.x0, r.y0), px(r.x1, r.y1)], BLACK.mix(0.4).stroke_width(1)))?;
+    let everywhere = r.inflate(1000.0);
+    for (row, &i) in legend.entries.iter().enumerate() {
+        let series = &panel.series[i];
+        let color = palette(series.color.unwrap_or(i));
+        let cy = r.y0 + layout::LEGEND_PAD + layout::LEGEND_ROW * (row as f64 + 0.5);
+        let (sx0, sx1) = (r.x0 + layout::LEGEND_PAD, r.x0 + layout::LEGEND_PAD + layout::LEGEND_SAMPLE);
+        match &series.kind {
+            SeriesKind::Markers { marker, .. } => draw_marker(root, px(0.5 * (sx0 + sx1), cy), *marker, color)?,
+            SeriesKind::ErrorBars { .. } => draw_marker(root, px(0.5 * (sx0 + sx1), cy), Marker::Circle, color)?,
+            SeriesKind::Band { .. } | SeriesKind::Rect { filled: true, .. } => {
+                root.draw(&Rectangle::new([px(sx0, cy - 5.0), px(sx1, cy + 5.0)], color.mix(0.4).filled()))?
+            }
+            _ => polyline(root, &[(sx0, cy), (sx1, cy)], series.dash, color, &everywhere)?,
+        }
+        let tx = sx1 + layout::LEGEND_PAD;
+        rich_text(root, &series.label, (tx, cy - 9.0), style::LEGEND_SIZE, BLACK, Align::Left)?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -667,10 +612,10 @@ mod tests {
         let y: Vec<f64> = x.iter().map(|v| v.sin()).collect();
         let lo: Vec<f64> = y.iter().map(|v| v - 0.2).collect();
         let hi: Vec<f64> = y.iter().map(|v| v + 0.2).collect();
-        let panel = Panel::new("sin α", "t (s)", "θ (deg)")
+        let panel = Panel::new("sin α̇ of x_POI", "t (s)", "θ (deg)")
             .with(Series::band("±3σ", &x, &lo, &hi))
             .with(Series::line("mean", &x, &y))
-            .with(Series::line("reference", &x, &lo).dashed())
+            .with(Series::line("reference", &x, &lo).dash_dot())
             .with(Series::new("VLine", SeriesKind::VLine { x: 2.0 }));
         let heat = Panel::new("pdf", "y (m)", "φ (rad)").with(Series::new(
             "",
@@ -680,14 +625,10 @@ mod tests {
                 z: vec![vec![0.1, 0.5, 0.2], vec![0.3, 1.0, 0.0]],
             },
         ));
-        let log = Panel::new("spectrum", "k", "Φ")
+        let log = Panel::new("spectrum", "k (1/m)", "Φ (m^3/s^2)")
             .x_log()
             .y_log()
-            .with(Series::line(
-                "Φ",
-                &[0.01, 0.1, 1.0, 10.0],
-                &[1.0, 0.9, 0.1, 0.001],
-            ));
+            .with(Series::line("Φ", &[0.01, 0.1, 1.0, 10.0], &[1.0, 0.9, 0.1, 0.001]));
         Figure::grid("test figure", 2, vec![panel, heat, log]).with_footnote("reconstructed data")
     }
 
@@ -695,26 +636,26 @@ mod tests {
     fn renders_deterministic_png_and_svg() {
         let fig = sample();
         let png1 = render_png(&fig).unwrap();
-        let png2 = render_png(&fig).unwrap();
-        assert_eq!(png1, png2, "PNG rendering must be deterministic");
+        assert_eq!(png1, render_png(&fig).unwrap(), "PNG rendering must be deterministic");
         assert_eq!(&png1[1..4], b"PNG");
         let svg = render_svg(&fig).unwrap();
-        assert!(
-            svg.starts_with("<svg") && svg.contains("reconstructed data") && svg.contains("mean")
-        );
+        assert!(svg.starts_with("<svg") && svg.contains("reconstructed data") && svg.contains("mean"));
         assert_eq!(svg, render_svg(&fig).unwrap());
+        // Subscripts are their own text runs; log ticks read 10⁻².
+        assert!(svg.contains(">POI\n") && svg.contains("10⁻²"), "{svg}");
     }
 
     #[test]
-    fn segments_split_at_gaps_and_ranges_pad() {
-        let segs = finite_segments(&[[0.0, 1.0], [1.0, f64::NAN], [2.0, 2.0], [3.0, 3.0]]);
-        assert_eq!(segs.len(), 2);
-        assert_eq!(segs[1], vec![(2.0, 2.0), (3.0, 3.0)]);
-        assert_eq!(cell_edges(&[0.0, 1.0, 3.0]), vec![-0.5, 0.5, 2.0, 4.0]);
-        assert_eq!(tick_label(0.30000000000000004, 1.0), "0.3");
-        assert_eq!(tick_label(-0.0, 1.0), "0");
-        assert_eq!(tick_label(-5.6e-17, 0.3), "0");
-        assert_eq!(tick_label(2e-9, 1e-8), "2.0e-9");
-        assert_eq!(tick_label(1e-11, 0.0), "1.0e-11");
+    fn lines_are_clipped_to_the_axes_and_dashed_across_vertices() {
+        let r = Rect { x0: 0.0, y0: 0.0, x1: 10.0, y1: 10.0 };
+        let pieces = clipped_pieces(&[(-5.0, 5.0), (5.0, 5.0), (5.0, 20.0), (6.0, 20.0), (6.0, 5.0)], &r);
+        assert_eq!(pieces, vec![vec![(0.0, 5.0), (5.0, 5.0), (5.0, 10.0)], vec![(6.0, 10.0), (6.0, 5.0)]]);
+        let runs = dash_runs(&[(0.0, 0.0), (20.0, 0.0), (20.0, 20.0)], Dash::DashDot);
+        // 10 on, 4 off, 2 on, 4 off, then 10 on across the corner at 20.
+        assert_eq!(runs[0], vec![(0.0, 0.0), (10.0, 0.0)]);
+        assert_eq!(runs[1], vec![(14.0, 0.0), (16.0, 0.0)]);
+        assert_eq!(runs[2], vec![(20.0, 0.0), (20.0, 0.0), (20.0, 10.0)]);
+        let tri = clip_polygon(&[(-5.0, 5.0), (5.0, -5.0), (5.0, 5.0)], &r);
+        assert!(tri.iter().all(|p| r.contains(*p)) && tri.len() >= 3);
     }
 }

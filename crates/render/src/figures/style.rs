@@ -4,7 +4,7 @@ use plotters::style::{FontStyle, RGBColor};
 use std::sync::OnceLock;
 
 /// The bundled font (DejaVu Sans; licence in `fonts/LICENSE-DejaVu.txt`).
-const FONT_BYTES: &[u8] = include_bytes!("fonts/DejaVuSans.ttf");
+pub const FONT_BYTES: &[u8] = include_bytes!("fonts/DejaVuSans.ttf");
 
 /// The family name every text element uses.
 pub const FONT_FAMILY: &str = "sans-serif";
