@@ -36,7 +36,7 @@ use mavpc_engine::{
     FigureId, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId, ValueId,
 };
 use mavpc_numerics::statistics::MeanInterval;
-use mavpc_render::figures::{Figure, Legend, Marker, Panel, Series, SeriesKind};
+use mavpc_render::figures::{format_number, Figure, Legend, Marker, Panel, Series, SeriesKind};
 use mavpc_render::tables::{format_significant, Precision, Table};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -145,6 +145,27 @@ pub const UNCOUPLED_CHECK: TableId<UncoupledCheckRow> = TableId::new("case1967_u
 pub const EXTRA_LENGTH: TableId<ExtraLengthRow> = TableId::new("case1967_extra_length");
 /// Fig 4: the time histories of a typical run.
 pub const FIG_4: FigureId = FigureId::new("case1967_fig_4");
+/// A run as a reader names it (the run id stays in the tables and the
+/// manifest): aircraft, scale length, ν, and ρ, C_lφ, β0 where not zero.
+fn run_description(case: &RunCase) -> String {
+    let c = &case.condition;
+    let mut parts = vec![
+        format!("aircraft {}", case.aircraft),
+        format!("L = {} ft", format_number(case.scale_ft, 4)),
+        format!("ν = {}", format_number(c.frequency_ratio_nu, 3)),
+    ];
+    for (name, v, unit) in [
+        ("ρ", case.correlation_rho, ""),
+        ("C_{lφ}", c.roll_stiffness_clphi, ""),
+        ("β_0", c.equilibrium_sideslip_rad, " rad"),
+    ] {
+        if v != 0.0 {
+            parts.push(format!("{name} = {}{unit}", format_number(v, 3)));
+        }
+    }
+    parts.join(", ")
+}
+
 /// Fig 5: coupled against uncoupled roll rate.
 pub const FIG_5: FigureId = FigureId::new("case1967_fig_5");
 /// Fig 6: the running mean and variance of a typical run (Appendix D).
@@ -742,7 +763,7 @@ fn eta_panel(s: &EtaSeries, range: [f64; 2]) -> Panel {
     let extras = [
         ("C_lφ = −0.05", &s.roll_stiffness_points, 3, Marker::Square),
         (
-            "β0 = 0.1",
+            "β_0 = 0.1 rad",
             &s.equilibrium_sideslip_points,
             1,
             Marker::Triangle,
@@ -1017,7 +1038,7 @@ fn figure_4(typical: &RunCase, history: &TimeHistory, t_star: f64) -> Figure {
     Figure::grid(
         format!(
             "Case (1967) Fig 4: recorded time histories of a typical run ({}, coupled), deviations from equilibrium",
-            typical.id
+            run_description(typical)
         ),
         2,
         panels,
@@ -1030,7 +1051,7 @@ fn figure_5(roll_case: &RunCase, roll: &TimeHistory, t_star: f64) -> Figure {
     Figure::single(
         format!(
             "Case (1967) Fig 5: comparison of coupled and uncoupled roll-rate response ({})",
-            roll_case.id
+            run_description(roll_case)
         ),
         Panel::new(
             "Aircraft 2, L = 500 ft, ν = 2.0",
@@ -1061,7 +1082,8 @@ fn figure_5(roll_case: &RunCase, roll: &TimeHistory, t_star: f64) -> Figure {
 fn figure_6(data: &CaseData, typical: &RunCase, history: &TimeHistory, t_star: f64) -> Figure {
     let t = &history.time_s;
     let mut panels = Vec::new();
-    for v in Variable::LATERAL_ETA {
+    // Case records the mean and variance of α, β, φ and r (Sec 3).
+    for v in [Variable::Alpha, Variable::Beta, Variable::Phi, Variable::YawRate] {
         let (unit, factor) = physical(v, t_star);
         let s = symbol(v);
         let arms = [
@@ -1076,7 +1098,7 @@ fn figure_6(data: &CaseData, typical: &RunCase, history: &TimeHistory, t_star: f
         let mut rms = Panel::new(
             format!("√ running variance of {s} about the mean"),
             "time (s)",
-            format!("RMS {s} ({unit})"),
+            format!("√variance of {s} ({unit})"),
         )
         .legend(Legend::LowerRight);
         for (name, arm, color) in arms {
@@ -1095,7 +1117,8 @@ fn figure_6(data: &CaseData, typical: &RunCase, history: &TimeHistory, t_star: f
     Figure::grid(
         format!(
             "Case (1967) Fig 6: time histories of the mean and variance estimates (Appendix D circuit, T = {} s), {}",
-            data.program.averaging_time_s.value, typical.id
+            data.program.averaging_time_s.value,
+            run_description(typical)
         ),
         2,
         panels,

@@ -493,9 +493,9 @@ fn section_figure(
             )
         })
         .collect();
-    let mut lift = Panel::new("Lift coefficient", "Turbulence intensity (%)", "CL")
+    let mut lift = Panel::new("Lift coefficient", "Turbulence intensity (%)", "C_L (–)")
         .legend(Legend::LowerLeft)
-        .with(Series::line("CL", x, &curves.lift.values).color(0));
+        .with(Series::line("C_L", x, &curves.lift.values).color(0));
     if let Some(m) = curves.lift.maximum {
         lift.push(
             Series::new(
@@ -509,20 +509,23 @@ fn section_figure(
     let mut moment = Panel::new(
         "Pitching-moment coefficient",
         "Turbulence intensity (%)",
-        "CM",
+        "C_M (–)",
     )
     .legend(Legend::LowerRight)
-    .with(Series::line("CM", x, &curves.pitching_moment.values).color(1));
+    .with(Series::line("C_M", x, &curves.pitching_moment.values).color(1));
     lift.x.range = Some([
         curves.conditions.intensity_min_pct,
         curves.conditions.intensity_max_pct,
     ]);
     moment.x.range = lift.x.range;
+    // The published axes, widened where our curves leave them.
     lift.y.range = axis("figure_cl_axis", &p.figure_cl_axis)?;
     moment.y.range = axis("figure_cm_axis", &p.figure_cm_axis)?;
+    (lift.y.cover, moment.y.cover) = (true, true);
     Ok(Figure::grid(
         format!(
-            "Lift and pitch coefficient changes with turbulence intensity in the {} model ({})",
+            "Lift and pitch coefficient changes with turbulence intensity in the {} model ({}; \
+             the dissertation's axes, widened where a curve leaves them)",
             family.name(),
             conditions.join(", ")
         ),

@@ -531,14 +531,14 @@ fn configuration_figure(runs: &[StaticRun], sweep: f64, intensity: f64, note: &s
         (LoadChannel::Drag, "Drag", "Drag (N)"),
         (LoadChannel::Sideforce, "Side force", "Side force (N)"),
         (LoadChannel::Lift, "Lift", "Lift (N)"),
-        (LoadChannel::RollMoment, "Rolling moment", "Mx (N·m)"),
-        (LoadChannel::PitchMoment, "Pitching moment", "My (N·m)"),
-        (LoadChannel::YawMoment, "Yawing moment", "Mz (N·m)"),
+        (LoadChannel::RollMoment, "Rolling moment", "M_x (N·m)"),
+        (LoadChannel::PitchMoment, "Pitching moment", "M_y (N·m)"),
+        (LoadChannel::YawMoment, "Yawing moment", "M_z (N·m)"),
     ];
     let panels = labels
         .iter()
         .map(|&(channel, title, label)| {
-            let mut panel = Panel::new(title, "α (deg)", label).legend(Legend::UpperLeft);
+            let mut panel = Panel::new(title, "α (deg)", label);
             for (k, &beta) in betas.iter().rev().enumerate() {
                 let mut points: Vec<(f64, f64)> = runs
                     .iter()
@@ -587,7 +587,7 @@ fn lift_curve_figure(
             let fit: Vec<f64> = x.iter().map(|a| line.intercept + line.slope * a).collect();
             Panel::new(
                 format!("β = {}°", line.held_angle_deg),
-                "Alpha (deg)",
+                "α (deg)",
                 "Lift (N)",
             )
             .legend(Legend::UpperLeft)

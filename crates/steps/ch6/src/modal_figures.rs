@@ -7,7 +7,7 @@ use mavpc_aero::longitudinal::{
     unwrap_phase_deg, ModalSweep, ModeRole, ModeShape, RelativeComponent,
 };
 use mavpc_numerics::linsys::{damping_ratio, natural_frequency, Complex};
-use mavpc_render::figures::{Figure, Legend, Marker, Panel, Series};
+use mavpc_render::figures::{Dash, Figure, Legend, Marker, Panel, Series};
 use mavpc_render::tables::format_full;
 
 /// The equations of the two models, for the captions.
@@ -58,6 +58,7 @@ pub(crate) fn root_locus(
         ],
     )
     .with_footnote(note)
+    .declare(2, &[ROLES.len() + 2, 0])
 }
 
 /// One panel of Figs 6-1/6-6 over the real and imaginary `axes`: a line per
@@ -70,14 +71,14 @@ fn locus_panel(
     p: &ModalParametricParams,
 ) -> Panel {
     let [x, y] = axes;
-    let mut panel = Panel::new(title, "Real Axis", "Imaginary Axis")
-        .x_range(x[0], x[1])
-        .y_range(y[0], y[1])
+    let mut panel = Panel::new(title, "Real part (1/s)", "Imaginary part (rad/s)")
+        .x_range_covering(x[0], x[1])
+        .y_range_covering(y[0], y[1])
         .legend(legend);
     let mut labelled = Vec::new();
     for b in &sweep.branches {
-        let re: Vec<f64> = within(&b.eigenvalues.iter().map(|l| l.re).collect::<Vec<_>>(), x);
-        let im: Vec<f64> = within(&b.eigenvalues.iter().map(|l| l.im).collect::<Vec<_>>(), y);
+        let re: Vec<f64> = b.eigenvalues.iter().map(|l| l.re).collect();
+        let im: Vec<f64> = b.eigenvalues.iter().map(|l| l.im).collect();
         let label = if labelled.contains(&b.role) {
             ""
         } else {
@@ -86,40 +87,16 @@ fn locus_panel(
         labelled.push(b.role);
         panel.push(Series::line(label, &re, &im).color(role_color(b.role)));
     }
-    panel.push(end_markers(
-        sweep,
-        false,
-        p.intensity_min_pct,
-        Marker::Circle,
-        axes,
-    ));
-    panel.push(end_markers(
-        sweep,
-        true,
-        p.intensity_max_pct,
-        Marker::Cross,
-        axes,
-    ));
+    panel.push(end_markers(sweep, false, p.intensity_min_pct, Marker::Circle));
+    panel.push(end_markers(sweep, true, p.intensity_max_pct, Marker::Cross));
     panel
 }
 
 /// The eigenvalues at the start (or, if `last`, the end) of the sweep, at
-/// `intensity_pct`, that lie inside `axes`: markers outside would be drawn
-/// on the frame, so they are left out.
-fn end_markers(
-    sweep: &ModalSweep,
-    last: bool,
-    intensity_pct: f64,
-    marker: Marker,
-    [x, y]: [[f64; 2]; 2],
-) -> Series {
+/// `intensity_pct`.
+fn end_markers(sweep: &ModalSweep, last: bool, intensity_pct: f64, marker: Marker) -> Series {
     let at = |l: &[Complex]| if last { l[l.len() - 1] } else { l[0] };
-    let inside: Vec<Complex> = sweep
-        .branches
-        .iter()
-        .map(|b| at(&b.eigenvalues))
-        .filter(|l| (x[0]..=x[1]).contains(&l.re) && (y[0]..=y[1]).contains(&l.im))
-        .collect();
+    let inside: Vec<Complex> = sweep.branches.iter().map(|b| at(&b.eigenvalues)).collect();
     let re: Vec<f64> = inside.iter().map(|l| l.re).collect();
     let im: Vec<f64> = inside.iter().map(|l| l.im).collect();
     Series::markers(
@@ -128,7 +105,7 @@ fn end_markers(
         &im,
         marker,
     )
-    .color(6)
+    .color(BLACK)
 }
 
 /// A panel against turbulence intensity over the sweep.
@@ -139,9 +116,9 @@ fn intensity_panel(
     legend: Legend,
     p: &ModalParametricParams,
 ) -> Panel {
-    Panel::new(title, "Turbulence Intensity (%)", y_label)
+    Panel::new(title, "Turbulence intensity (%)", y_label)
         .x_range(p.intensity_min_pct, p.intensity_max_pct)
-        .y_range(y_axis[0], y_axis[1])
+        .y_range_covering(y_axis[0], y_axis[1])
         .legend(legend)
 }
 
@@ -156,7 +133,7 @@ pub(crate) fn damping_frequency(
 ) -> Figure {
     let mut damping = intensity_panel(
         "Damping ratio",
-        "Damping Ratio",
+        "Damping ratio ζ (–)",
         p.damping_axis,
         Legend::LowerLeft,
         p,
@@ -186,28 +163,48 @@ pub(crate) fn damping_frequency(
                 match (comparison, k, role) {
                     (true, 0, _) | (false, _, ModeRole::PhugoidDivergent) => s,
                     (true, _, _) | (false, _, ModeRole::ShortPeriod) => s.dashed(),
-                    (false, _, ModeRole::PhugoidConvergent) => s.dotted(),
+                    (false, _, ModeRole::PhugoidConvergent) => s.dash_dot(),
                 }
             };
             damping.push(style(Series::line(
                 label,
                 &sweep.intensity_pct,
-                &within(&zeta, p.damping_axis),
+                &zeta,
             )));
             frequency.push(style(Series::line(
                 label,
                 &sweep.intensity_pct,
-                &within(&omega, p.frequency_axis_rad_s),
+                &omega,
             )));
         }
     }
+    let keyed = [&mut damping, &mut frequency].map(|panel| {
+        if comparison {
+            model_key(panel, Dash::Dashed);
+        }
+        panel.legend != Legend::Hidden
+    });
+    let entries = ROLES.len() + if comparison { 2 } else { 0 };
     Figure::grid(
         damping_frequency_caption(comparison, names),
         2,
         vec![damping, frequency],
     )
     .with_footnote(note)
+    .declare(2, &keyed.map(|shown| if shown { entries } else { 0 }))
 }
+
+/// The line-style key of a two-model figure: the quadratic model solid,
+/// the linear one in `linear` (modes or components are told by colour).
+fn model_key(panel: &mut Panel, linear: Dash) {
+    panel.push(Series::line("quadratic model", &[], &[]).color(BLACK));
+    let mut key = Series::line("linear model", &[], &[]).color(BLACK);
+    key.dash = linear;
+    panel.push(key);
+}
+
+/// The palette's black, for keys that stand for every colour.
+const BLACK: usize = 6;
 
 fn damping_frequency_caption(comparison: bool, names: ModelNames) -> String {
     if comparison {
@@ -218,7 +215,7 @@ fn damping_frequency_caption(comparison: bool, names: ModelNames) -> String {
     } else {
         format!(
             "Frequency and damping of modes of the parameterized system ({}; short period dashed, phugoid that \
-             becomes unstable solid, phugoid that becomes stable dotted)",
+             becomes unstable solid, phugoid that becomes stable dash-dot)",
             names.quadratic
         )
     }
@@ -262,14 +259,14 @@ pub(crate) fn shape_figure(
     };
     let mut magnitude = intensity_panel(
         "Relative magnitude",
-        "Relative Magnitude",
+        "Relative magnitude (–)",
         magnitude_axis,
         magnitude_legend,
         p,
     );
     let mut phase = intensity_panel(
         "Relative phase",
-        "Relative Phase (deg)",
+        "Relative phase (deg)",
         p.phase_axis_deg,
         phase_legend,
         p,
@@ -286,28 +283,36 @@ pub(crate) fn shape_figure(
                 let s = s.color(c);
                 match (comparison, k, c) {
                     (true, 0, _) | (false, _, 0) => s,
-                    (true, _, _) | (false, _, 2) => s.dotted(),
+                    (true, _, _) | (false, _, 2) => s.dash_dot(),
                     (false, _, _) => s.dashed(),
                 }
             };
             magnitude.push(style(Series::line(
                 label.as_str(),
                 &sweep.intensity_pct,
-                &within(&mags, magnitude_axis),
+                &mags,
             )));
             phase.push(style(Series::line(
                 label.as_str(),
                 &sweep.intensity_pct,
-                &within(&phases, p.phase_axis_deg),
+                &phases,
             )));
         }
     }
+    let keyed = [&mut magnitude, &mut phase].map(|panel| {
+        if comparison {
+            model_key(panel, Dash::DashDot);
+        }
+        panel.legend != Legend::Hidden
+    });
+    let entries = 3 + if comparison { 2 } else { 0 };
     Figure::grid(
         shape_caption(role, comparison, names),
         2,
         vec![magnitude, phase],
     )
     .with_footnote(note)
+    .declare(2, &keyed.map(|shown| if shown { entries } else { 0 }))
 }
 
 fn shape_caption(role: ModeRole, comparison: bool, names: ModelNames) -> String {
@@ -319,31 +324,16 @@ fn shape_caption(role: ModeRole, comparison: bool, names: ModelNames) -> String 
     if comparison {
         format!(
             "Relative magnitude and phase (lead) of states with respect to θ in the {mode} of the parameterized \
-             system (quadratic {} solid, linear {} dotted)",
+             system (quadratic {} solid, linear {} dash-dot)",
             names.quadratic, names.linear
         )
     } else {
         format!(
             "Relative magnitude and phase (lead) of states with respect to θ in the {mode} of the parameterized \
-             system ({}; u component solid, α component dashed, q component dotted)",
+             system ({}; u component solid, α component dashed, q component dash-dot)",
             names.quadratic
         )
     }
-}
-
-/// Values outside `range` become NaN, which breaks the line: the renderer
-/// would otherwise draw them along the frame.
-fn within(values: &[f64], range: [f64; 2]) -> Vec<f64> {
-    values
-        .iter()
-        .map(|&v| {
-            if (range[0]..=range[1]).contains(&v) {
-                v
-            } else {
-                f64::NAN
-            }
-        })
-        .collect()
 }
 
 /// A phase series for plotting: continuous along I ([`unwrap_phase_deg`]),

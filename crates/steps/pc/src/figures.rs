@@ -127,7 +127,7 @@ pub fn eigenvalue_panel(
 ) -> Panel {
     let x = covering_range(published.0, &series, Coordinate::X);
     let y = covering_range(published.1, &series, Coordinate::Y);
-    let mut panel = Panel::new(title, "Real Axis", "Imaginary Axis")
+    let mut panel = Panel::new(title, "Real part (1/s)", "Imaginary part (rad/s)")
         .x_range(x[0], x[1])
         .y_range(y[0], y[1])
         .legend(legend);

@@ -26,7 +26,7 @@ use mavpc_numerics::polychaos::{
     RandomParameter, StateMoments, TimeGrid,
 };
 use mavpc_numerics::turbulence::DrydenTurbulence;
-use mavpc_render::figures::{Figure, Legend, Panel, Series, SeriesKind};
+use mavpc_render::figures::{format_number, Figure, Legend, Panel, Series, SeriesKind};
 use mavpc_render::tables::{Precision, Table};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -490,21 +490,21 @@ fn comparison_figure(
         .iter()
         .enumerate()
         .map(|(i, s)| {
+            let (unit, k) = display_unit(&s.unit);
             let pc = &check.pc[i];
-            let pc_mean: Vec<f64> = pc.iter().map(|m| m.mean).collect();
+            let pc_mean: Vec<f64> = pc.iter().map(|m| k * m.mean).collect();
             let band = |sign: f64| -> Vec<f64> {
-                pc.iter().map(|m| m.mean + sign * 3.0 * m.std_dev).collect()
+                pc.iter()
+                    .map(|m| k * (m.mean + sign * 3.0 * m.std_dev))
+                    .collect()
             };
             let mc_line = |sign: f64| -> Vec<f64> {
                 (0..t.len())
-                    .map(|k| mc.mean[k][i] + sign * 3.0 * mc.sd[k][i])
+                    .map(|j| k * (mc.mean[j][i] + sign * 3.0 * mc.sd[j][i]))
                     .collect()
             };
-            Panel::new(
-                s.name.as_str(),
-                "time (s)",
-                format!("{} ({})", s.name, s.unit),
-            )
+            let symbol = state_symbol(&s.name);
+            Panel::new(symbol, "time (s)", format!("{symbol} ({unit})"))
             .legend(Legend::UpperRight)
             .with(Series::band("PC mean ± 3σ", t, &band(-1.0), &band(1.0)).color(0))
             .with(Series::line("PC mean", t, &pc_mean).color(0))
@@ -627,6 +627,25 @@ fn scheduled_table(
     t
 }
 
+/// The unit a figure shows a model unit in, and the factor to it: angles in
+/// degrees, as every other Chapter 6 figure.
+fn display_unit(unit: &str) -> (&str, f64) {
+    match unit {
+        "rad" => ("deg", 1f64.to_degrees()),
+        "rad/s" => ("deg/s", 1f64.to_degrees()),
+        other => (other, 1.0),
+    }
+}
+
+/// A model state's symbol in a figure (`theta` is θ).
+fn state_symbol(name: &str) -> &str {
+    match name {
+        "theta" => "θ",
+        "alpha" => "α",
+        other => other,
+    }
+}
+
 /// The §9.2 histories of one averaging time, and η against T.
 fn scheduled_figure(
     model: &ParametricStateSpace,
@@ -648,7 +667,7 @@ fn scheduled_figure(
     .with(Series::line("I(t)", &h.time, &h.intensity_pct).color(0))
     .with(
         Series::new(
-            format!("nominal {} %", r.nominal_intensity_pct),
+            format!("nominal {} %", format_number(r.nominal_intensity_pct, 4)),
             SeriesKind::HLine {
                 y: r.nominal_intensity_pct,
             },
@@ -663,14 +682,21 @@ fn scheduled_figure(
         .unwrap_or(model.states.len() - 1);
     let state = &model.states[pitch];
     let column = |rows: &[Vec<f64>]| -> Vec<f64> { rows.iter().map(|x| x[pitch]).collect() };
+    let symbol = state_symbol(&state.name);
+    let (unit, k) = display_unit(&state.unit);
+    let scaled = |v: Vec<f64>| -> Vec<f64> { v.into_iter().map(|x| k * x).collect() };
     let response = Panel::new(
-        format!("{} response", state.name),
+        format!("{symbol} response"),
         "time (s)",
-        format!("{} ({})", state.name, state.unit),
+        format!("{symbol} ({unit})"),
     )
-    .with(Series::line("frozen intensity", &h.time, &column(&h.frozen)).color(7))
-    .with(Series::line("scheduled", &h.time, &column(&h.scheduled)).color(0));
-    let mut eta = Panel::new("η = σ_scheduled/σ_frozen", "averaging time T (s)", "η")
+    .with(Series::line("frozen intensity", &h.time, &scaled(column(&h.frozen))).color(7))
+    .with(Series::line("scheduled", &h.time, &scaled(column(&h.scheduled))).color(0));
+    let mut eta = Panel::new(
+        "η = σ_{scheduled}/σ_{frozen}",
+        "averaging time T (s)",
+        "η (–)",
+    )
         .x_log()
         .legend(Legend::UpperRight)
         .with(
@@ -680,7 +706,8 @@ fn scheduled_figure(
         );
     for (i, s) in model.states.iter().enumerate() {
         let y: Vec<f64> = runs.iter().map(|r| r.eta[i]).collect();
-        eta.push(Series::line(format!("η_{}", s.name), &p.averaging_times_s, &y).color(i));
+        let name = format!("η_{{{}}}", state_symbol(&s.name));
+        eta.push(Series::line(name, &p.averaging_times_s, &y).color(i));
     }
     Figure::grid(
         "Dissertation §9.2 future work: Dryden turbulence drives the GenMAV model while a moving average of its intensity schedules A(I), against the same gusts with the intensity frozen",

@@ -208,10 +208,10 @@ fn profile_figure(profiles: &[Profile], order: usize, published_y: f64, note: &s
     let y = covering_range([0.0, published_y], &series, Coordinate::Y);
     let mut panel = Panel::new(
         "mean |component| of unit-2-norm eigenvectors",
-        "Polynomial Order",
-        "Average Relative Magnitude",
+        "Polynomial order k (–)",
+        "Average relative magnitude (–)",
     )
-    .x_range(0.0, (order + 1) as f64)
+    .x_range(-0.25, order as f64 + 0.25)
     .y_range(y[0], y[1])
     .legend(Legend::UpperRight);
     for s in series {
@@ -221,8 +221,8 @@ fn profile_figure(profiles: &[Profile], order: usize, published_y: f64, note: &s
         Figure::single(
             format!(
                 "Average relative magnitude of modal components when using {} order PC \
-                 approximation (standard convention; definition and caveat: \
-                 ch6_pc_modal_order_profile)",
+                 approximation (standard convention; the definition and its caveat are in \
+                 the report)",
                 ordinal(order)
             ),
             panel,
@@ -493,8 +493,8 @@ fn error_panel(study: &MomentStudy, p: &PcConvergenceParams) -> Panel {
         |f: &dyn Fn(&OrderErrors) -> f64| positive(&study.rows.iter().map(f).collect::<Vec<_>>());
     Panel::new(
         format!("Moment errors over 0–{} s", p.horizon_s),
-        "Polynomial order p",
-        "max error / peak σ",
+        "Polynomial order p (–)",
+        "max error / peak σ (–)",
     )
     .y_log()
     .legend(Legend::LowerLeft)
@@ -530,8 +530,8 @@ fn energy_panel(study: &MomentStudy) -> Panel {
     let k: Vec<f64> = (1..=study.energy_order).map(|k| k as f64).collect();
     let mut energy = Panel::new(
         format!("Variance share per order (p = {})", study.energy_order),
-        "Polynomial order k",
-        "share of time-integrated variance",
+        "Polynomial order k (–)",
+        "share of time-integrated variance (–)",
     )
     .y_log()
     .legend(Legend::LowerLeft);

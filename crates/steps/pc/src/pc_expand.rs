@@ -164,6 +164,9 @@ pub const MODEL_INPUT: &str = "model";
 pub const EXPANSION: ValueId<PcExpansion> = ValueId::new("expansion");
 /// Fig 6-13: the expanded eigenvalues over the parametric loci.
 pub const FIG_6_13: FigureId = FigureId::new("fig_6_13");
+/// Fig 6-13's twin from the as-published expansion (its own file: the two
+/// expansions disagree, and one figure shows one result).
+pub const FIG_6_13_AS_PUBLISHED: FigureId = FigureId::new("fig_6_13_as_published");
 
 /// The settings that define the expansions, from the parameters.
 fn settings(p: &PcExpandParams) -> ExpansionSettings {
@@ -203,6 +206,11 @@ impl Step for PcExpand {
             FIG_6_13
                 .output("expanded eigenvalues over the parametric loci, short period and phugoid"),
         );
+        if settings(p).as_published_convention().is_some() {
+            out.push(FIG_6_13_AS_PUBLISHED.output(
+                "Fig 6-13 from the as-published expansion, for comparison with the dissertation's",
+            ));
+        }
         out
     }
 
@@ -218,7 +226,12 @@ impl Step for PcExpand {
             publish_tables(&mut out, &expansion, conv, &clusters, &p.table_6_5_modes)?;
             clustered.push((conv, clusters));
         }
-        out.figure(FIG_6_13, eigenvalue_figure(&expansion, &clustered, p)?);
+        for (k, id) in [FIG_6_13, FIG_6_13_AS_PUBLISHED].into_iter().enumerate() {
+            if let Some(one) = clustered.get(k) {
+                let centres = &clustered[0].1;
+                out.figure(id, eigenvalue_figure(&expansion, centres, one, p)?);
+            }
+        }
         out.value(EXPANSION, &expansion)?;
         Ok(out)
     }
@@ -447,11 +460,13 @@ fn theta_phase_table(
 const FIG_6_13_AXES: [([f64; 2], [f64; 2]); 2] =
     [([-6.0, 2.0], [-15.0, 15.0]), ([-1.5, 1.5], [-1.0, 1.0])];
 
-/// Fig 6-13: expanded eigenvalues (both conjugates) over the parametric
-/// loci, short period left, phugoid right.
+/// Fig 6-13: the expanded eigenvalues (both conjugates) of one convention
+/// over the parametric loci (traced from the standard expansion's cluster
+/// centres, `standard`), short period left, phugoid right.
 fn eigenvalue_figure(
     expansion: &PcExpansion,
-    clustered: &[(&ConventionExpansion, ModalClusters)],
+    standard: &ModalClusters,
+    (conv, clusters): &(&ConventionExpansion, ModalClusters),
     p: &PcExpandParams,
 ) -> anyhow::Result<Figure> {
     let model = &expansion.model.model;
@@ -460,8 +475,7 @@ fn eigenvalue_figure(
         lo.is_finite() && hi.is_finite() && lo < hi,
         "locus_intensity_min_pct {lo} and locus_intensity_max_pct {hi}: expected min < max"
     );
-    let centres: Vec<Complex> = clustered[0]
-        .1
+    let centres: Vec<Complex> = standard
         .physical
         .iter()
         .map(|m| m.eigenvalue)
@@ -472,15 +486,14 @@ fn eigenvalue_figure(
         .zip(&centres)
         .enumerate()
         .map(|(c, (upper, centre))| {
-            let mut series = locus_series(upper, *centre, lo, hi, model.parameter_reference);
-            series.extend(clustered.iter().enumerate().map(|(k, (conv, clusters))| {
-                cluster_eigenvalue_markers(
-                    clusters,
-                    c,
-                    format!("expanded, {}", conv.convention.short_label()),
-                    k,
-                )
-            }));
+            // Markers first, so the loci stay visible on top of them.
+            let mut series = vec![cluster_eigenvalue_markers(
+                clusters,
+                c,
+                format!("expanded, {}", conv.convention.short_label()),
+                0,
+            )];
+            series.extend(locus_series(upper, *centre, lo, hi, model.parameter_reference));
             eigenvalue_panel(
                 if c == 0 {
                     "Short period modes"
@@ -500,15 +513,11 @@ fn eigenvalue_figure(
             )
         })
         .collect();
-    let names: Vec<&str> = clustered
-        .iter()
-        .map(|(c, _)| c.convention.short_label())
-        .collect();
     Ok(Figure::grid(
         format!(
             "Eigenvalues of PC expanded system over the parametric loci (short period left, \
-             phugoid right): {}; expansions described in ch6_pc_modes*",
-            names.join(" and ")
+             phugoid right): {} expansion, described in the report",
+            conv.convention.short_label()
         ),
         2,
         panels,

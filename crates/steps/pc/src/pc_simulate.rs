@@ -449,19 +449,30 @@ fn cluster_bounds_figure(
     )
 }
 
+/// The palette's black, for keys that stand for every colour.
+const BLACK: usize = 6;
+
 /// The panel of channel `c`, the `i`-th, over 0…`window_s` (the legend on
 /// the first panel only).
 fn channel_panel(i: usize, c: &Channel, window_s: f64) -> Panel {
     Panel::new(c.label, "Time (s)", c.label)
         .x_range(0.0, window_s)
-        .legend(if i == 0 {
-            Legend::UpperRight
-        } else {
-            Legend::Hidden
-        })
+        .legend(if i == 0 { Legend::Auto } else { Legend::Hidden })
 }
 
-/// Four panels (one per channel), mean and bounds of each listed mode.
+/// The y label of a panel holding every channel: their units.
+fn channels_label(channels: &[Channel]) -> String {
+    channels
+        .iter()
+        .map(|c| c.label)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// One panel per listed mode (a grid of two columns), each with the mean
+/// (solid) and mean ± 3σ (dashed) of every channel in the channel's colour;
+/// the channels are named in the first panel's legend. Twelve curves of
+/// every mode on one channel's axes could not be told apart.
 fn bounds_grid(
     responses: &ModalResponses,
     numbers: &[usize],
@@ -471,17 +482,26 @@ fn bounds_grid(
 ) -> anyhow::Result<Figure> {
     let horizon = responses.horizon();
     let mut panels = Vec::new();
-    for (i, c) in channels.iter().enumerate() {
-        let mut panel = channel_panel(i, c, horizon);
-        for (k, &number) in numbers.iter().enumerate() {
+    for (k, &number) in numbers.iter().enumerate() {
+        let legend = if k == 0 { Legend::Auto } else { Legend::Hidden };
+        let mut panel = Panel::new(format!("Mode {number}"), "Time (s)", channels_label(channels))
+            .x_range(0.0, horizon)
+            .legend(legend);
+        for (i, c) in channels.iter().enumerate() {
             let (t, m) = responses.window(number, i, horizon)?;
-            panel
-                .series
-                .extend(bounds_series(&format!("mode {number}"), "", t, m, k));
+            let name = c.label.split(" (").next().unwrap_or(c.label);
+            panel.series.extend(bounds_series(name, "", t, m, i));
         }
+        // The line-style key: the bounds are dashed in their channel's colour.
+        panel.push(Series::line("mean ± 3σ", &[], &[]).color(BLACK).dashed());
         panels.push(panel);
     }
-    Ok(Figure::grid(caption, 2, panels).with_footnote(note))
+    let entries: Vec<usize> = (0..numbers.len())
+        .map(|k| if k == 0 { channels.len() + 1 } else { 0 })
+        .collect();
+    Ok(Figure::grid(caption, 2, panels)
+        .with_footnote(note)
+        .declare(numbers.len(), &entries))
 }
 
 /// Figs 5-1…5-6 and the Fig 5-2 Monte Carlo count.
@@ -1077,7 +1097,7 @@ fn stable_phugoid_figure(
         .filter(|m| m.eigenvalue.re < 0.0 && m.eigenvalue.im > 0.0)
         .map(|m| m.number)
         .collect();
-    bounds_grid(
+    let figure = bounds_grid(
         responses,
         &stable,
         channels,
@@ -1092,5 +1112,15 @@ fn stable_phugoid_figure(
             ),
         ),
         note,
-    )
+    )?;
+    // The dissertation shows five: one of its six phugoid pairs leaves for the
+    // real axis at the wider σ (Fig 6-20); ours does not, so every stable mode
+    // is drawn and the count is said, not forced.
+    Ok(figure.comparing(format!(
+        "The dissertation shows 5 stable phugoid modes; ours has {} of {}: no phugoid pair \
+         reaches the real axis at σ = {} % (Fig 6-20).",
+        stable.len(),
+        phugoid.len(),
+        wide.intensity_std_pct
+    )))
 }
