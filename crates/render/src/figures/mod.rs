@@ -133,20 +133,30 @@ pub enum Marker {
 #[serde(rename_all = "snake_case")]
 pub enum SeriesKind {
     /// A polyline through (x, y) points; non-finite points break the line.
-    Line { points: Vec<[f64; 2]> },
+    Line {
+        #[serde(deserialize_with = "nan::points")]
+        points: Vec<[f64; 2]>,
+    },
     /// Unconnected markers.
     Markers {
+        #[serde(deserialize_with = "nan::points")]
         points: Vec<[f64; 2]>,
         marker: Marker,
     },
     /// A shaded region between two curves sampled at the same x.
     Band {
+        #[serde(deserialize_with = "nan::values")]
         x: Vec<f64>,
+        #[serde(deserialize_with = "nan::values")]
         lower: Vec<f64>,
+        #[serde(deserialize_with = "nan::values")]
         upper: Vec<f64>,
     },
     /// Points with vertical error bars: (x, y, y_low, y_high).
-    ErrorBars { points: Vec<[f64; 4]> },
+    ErrorBars {
+        #[serde(deserialize_with = "nan::bars")]
+        points: Vec<[f64; 4]>,
+    },
     /// An axis-aligned rectangle (no-fly zones, target boxes).
     Rect {
         x: [f64; 2],
@@ -158,6 +168,7 @@ pub enum SeriesKind {
     Heatmap {
         x: Vec<f64>,
         y: Vec<f64>,
+        #[serde(deserialize_with = "nan::grid")]
         z: Vec<Vec<f64>>,
     },
     /// A vertical reference line.
@@ -425,5 +436,40 @@ fn csv_field(s: &str) -> String {
         format!("\"{}\"", s.replace('"', "\"\""))
     } else {
         s.to_owned()
+    }
+}
+
+/// Reading back what serde_json writes for a non-finite number (`null`) as
+/// NaN, so a published description (`results/figures/<id>.json`) parses.
+mod nan {
+    use serde::{Deserialize, Deserializer};
+
+    #[derive(Deserialize)]
+    #[serde(transparent)]
+    struct Value(Option<f64>);
+
+    impl Value {
+        fn get(&self) -> f64 {
+            self.0.unwrap_or(f64::NAN)
+        }
+    }
+
+    pub fn values<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+        Ok(Vec::<Value>::deserialize(d)?.iter().map(Value::get).collect())
+    }
+
+    pub fn points<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<[f64; 2]>, D::Error> {
+        let raw = Vec::<[Value; 2]>::deserialize(d)?;
+        Ok(raw.iter().map(|p| [p[0].get(), p[1].get()]).collect())
+    }
+
+    pub fn bars<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<[f64; 4]>, D::Error> {
+        let raw = Vec::<[Value; 4]>::deserialize(d)?;
+        Ok(raw.iter().map(|p| p.each_ref().map(Value::get)).collect())
+    }
+
+    pub fn grid<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Vec<f64>>, D::Error> {
+        let raw = Vec::<Vec<Value>>::deserialize(d)?;
+        Ok(raw.iter().map(|r| r.iter().map(Value::get).collect()).collect())
     }
 }

@@ -50,7 +50,7 @@ pub fn runs(text: &str) -> Vec<Run> {
             '^' => Shift::Sup,
             _ => Shift::Base,
         };
-        let script = (shift != Shift::Base)
+        let script = (shift != Shift::Base && is_symbol_before(&chars, i))
             .then(|| script_at(&chars, i + 1))
             .flatten();
         match script {
@@ -67,6 +67,22 @@ pub fn runs(text: &str) -> Vec<Run> {
     }
     push(&mut out, base, Shift::Base);
     out
+}
+
+/// Whether the text before the mark at `i` is a symbol that takes a script:
+/// one or two letters or digits (`x`, `C`, `10`, `k1`), or a closing bracket;
+/// not a word (`dynamic_reef_sweep.csv` stays as it is).
+fn is_symbol_before(chars: &[char], i: usize) -> bool {
+    let word = chars[..i]
+        .iter()
+        .rev()
+        .take_while(|c| c.is_alphanumeric() || is_combining(**c))
+        .filter(|c| c.is_alphanumeric())
+        .count();
+    match word {
+        0 => i > 0 && matches!(chars[i - 1], ')' | '}' | ']'),
+        n => n <= 2,
+    }
 }
 
 /// The script after a `_` or `^` at `start`: a braced group or a run of
@@ -108,8 +124,12 @@ pub fn width_px(text: &str, size: f64) -> f64 {
         return 0.0;
     }
     style::ensure_font().expect("bundled font");
+    // Plotters measures with the font scaled to `size` pixels of height
+    // (ascent + descent) but writes the SVG font size as `size / 1.24` em;
+    // DejaVu Sans is 1.164 em high, so the drawn text is this much narrower.
+    const DRAWN_PER_MEASURED: f64 = 1.164 / 1.24;
     match font(size).font.layout_box(text) {
-        Ok(((x0, _), (x1, _))) => f64::from(x1 - x0),
+        Ok(((x0, _), (x1, _))) => f64::from(x1 - x0) * DRAWN_PER_MEASURED,
         Err(_) => 0.6 * size * text.chars().count() as f64,
     }
 }
@@ -294,6 +314,8 @@ mod tests {
         // Underscores that are not markup stay text.
         assert_eq!(plain("a _ b"), "a _ b");
         assert_eq!(plain("_x"), "_x");
+        assert_eq!(plain("data/dynamic_reef_sweep.csv"), "data/dynamic_reef_sweep.csv");
+        assert_eq!(runs("(k1)_SP")[1].text, "SP");
     }
 
     #[test]

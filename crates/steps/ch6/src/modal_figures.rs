@@ -71,10 +71,18 @@ fn locus_panel(
     p: &ModalParametricParams,
 ) -> Panel {
     let [x, y] = axes;
-    let mut panel = Panel::new(title, "Real part (1/s)", "Imaginary part (rad/s)")
-        .x_range_covering(x[0], x[1])
-        .y_range_covering(y[0], y[1])
-        .legend(legend);
+    let mut panel = Panel::new(title, "Real part (1/s)", "Imaginary part (rad/s)").legend(legend);
+    if legend == Legend::Hidden {
+        // The zoom: the published frame widened to every phugoid eigenvalue;
+        // the short-period branches lie outside it by design.
+        let [px, py] = phugoid_extent(sweep);
+        panel = panel
+            .x_range(x[0].min(px[0]), x[1].max(px[1]))
+            .y_range(y[0].min(py[0]), y[1].max(py[1]))
+            .clipping("zoom on the phugoid: the short-period branches lie outside");
+    } else {
+        panel = panel.x_range_covering(x[0], x[1]).y_range_covering(y[0], y[1]);
+    }
     let mut labelled = Vec::new();
     for b in &sweep.branches {
         let re: Vec<f64> = b.eigenvalues.iter().map(|l| l.re).collect();
@@ -90,6 +98,22 @@ fn locus_panel(
     panel.push(end_markers(sweep, false, p.intensity_min_pct, Marker::Circle));
     panel.push(end_markers(sweep, true, p.intensity_max_pct, Marker::Cross));
     panel
+}
+
+/// The real and imaginary extent of the phugoid branches, padded by 5 %.
+fn phugoid_extent(sweep: &ModalSweep) -> [[f64; 2]; 2] {
+    let mut e = [[f64::INFINITY, f64::NEG_INFINITY]; 2];
+    for b in sweep.branches.iter().filter(|b| b.role != ModeRole::ShortPeriod) {
+        for l in &b.eigenvalues {
+            for (k, v) in [l.re, l.im].into_iter().enumerate() {
+                e[k] = [e[k][0].min(v), e[k][1].max(v)];
+            }
+        }
+    }
+    e.map(|[lo, hi]| {
+        let pad = 0.05 * (hi - lo);
+        [lo - pad, hi + pad]
+    })
 }
 
 /// The eigenvalues at the start (or, if `last`, the end) of the sweep, at
