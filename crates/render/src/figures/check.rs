@@ -309,7 +309,9 @@ pub fn markup_problems(text_: &str) -> Vec<String> {
     }
     for token in text_.split_whitespace() {
         let t = token.trim_matches(|c: char| ",.;:()[]".contains(c));
-        if t.matches('_').count() >= 2 || snake_case(t) {
+        // A file path (`data/tunnel/dynamic_reef_sweep.csv`) is a reference, not an id.
+        let path = t.contains('/');
+        if !path && (t.matches('_').count() >= 2 || snake_case(t)) {
             found.push(format!("internal id `{t}`"));
         } else if key_value(t) {
             found.push(format!("variant string `{t}`"));

@@ -806,7 +806,7 @@ fn spectrum_figure(
     caption: &str,
 ) -> Figure {
     let k: Vec<f64> = points.iter().map(|p| p.k1_over_k0).collect();
-    let mut panel = Panel::new(title, "Reduced frequency k1/k0", y_label)
+    let mut panel = Panel::new(title, "Reduced frequency k_1/k_0 (–)", y_label)
         .x_log()
         .y_log()
         .x_range(range[0], range[1])
