@@ -7,8 +7,9 @@
 
 use mavpc_engine::{InputSpec, Inputs, OutputSpec, Outputs, Publish, Step, StepContext};
 use mavpc_published::{PublishedDocument, PublishedEntry};
+use mavpc_report::assess::AssessFn;
 use mavpc_report::assess::{verdict, Assessment};
-use mavpc_report::context::{AssessFn, Context};
+use mavpc_report::context::Context;
 use mavpc_report::{render, ItemReport};
 
 mavpc_engine::step_params! {

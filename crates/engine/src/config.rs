@@ -19,8 +19,9 @@
 //! references; nothing else wires it.
 
 use super::dag;
+use super::ids::OutputSpec;
 use super::publish::Layout;
-use super::step::{Accepts, BoundRun, InputSpec, OutputSpec, Prepared, Registry, StepKind};
+use super::step::{Accepts, BoundRun, InputSpec, Prepared, Registry, StepKind};
 use mavpc_yaml::{JsonImage, OrderedMap};
 use serde::Deserialize;
 use std::collections::BTreeMap;

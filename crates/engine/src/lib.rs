@@ -25,13 +25,13 @@ pub use config::{
     ConfigError, ConfigErrorKind, Overrides, Pipeline, SlotBinding, Source, StepInstance,
 };
 pub use harness::StepRun;
-pub use ids::{ArtifactName, FigureId, ModelId, TableId, Untyped, ValueId};
+pub use ids::{ArtifactName, FigureId, ModelId, OutputSpec, Publish, TableId, Untyped, ValueId};
 pub use progress::{
     default_reporter, human_seconds, Outcome, PlainReporter, Reporter, SilentReporter, StepProgress,
 };
 pub use publish::Layout;
 pub use runner::{Engine, Freshness, RunOptions, RunSummary, Status};
 pub use step::{
-    Accepts, Input, InputFile, InputSpec, Inputs, OutputSpec, ParamDoc, Publish, Registry, Step,
-    StepContext, StepKind, StepParams,
+    Accepts, Input, InputFile, InputSpec, Inputs, ParamDoc, Registry, Step, StepContext, StepKind,
+    StepParams,
 };

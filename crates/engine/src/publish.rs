@@ -14,7 +14,7 @@
 //! against the manifest (see `rehydrate`).
 
 use super::artifact::Artifact;
-use super::step::Publish;
+use super::ids::Publish;
 use mavpc_render::figures;
 
 /// The rendered files of one artifact: (project-relative path, bytes).

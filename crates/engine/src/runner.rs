@@ -23,11 +23,12 @@ use super::cache::{
 };
 use super::config::{Pipeline, Source, StepInstance};
 use super::dag;
+use super::ids::Publish;
 use super::manifest;
 use super::progress::{Outcome, Reporter};
 use super::publish::{self, json_image, Layout};
 use super::rehydrate::{self, Committed};
-use super::step::{Input, InputFile, Inputs, Publish, StepContext};
+use super::step::{Input, InputFile, Inputs, StepContext};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
@@ -644,7 +645,11 @@ impl<'p> Engine<'p> {
 
     /// Writes `paper_figures/README.md`, the contact sheet of every figure
     /// in pipeline order (after a complete run only, so it lists them all).
-    fn write_contact_sheet(&self, cache: &Cache, records: &[Option<StepRecord>]) -> anyhow::Result<()> {
+    fn write_contact_sheet(
+        &self,
+        cache: &Cache,
+        records: &[Option<StepRecord>],
+    ) -> anyhow::Result<()> {
         let mut entries = Vec::new();
         for &i in &self.pipeline.order {
             let (step, Some(record)) = (&self.pipeline.steps[i], &records[i]) else {

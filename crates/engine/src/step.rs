@@ -6,6 +6,7 @@
 //! publication of what it returns.
 
 use super::artifact::{Artifact, Outputs, UpstreamArtifact};
+use super::ids::OutputSpec;
 use super::progress::StepProgress;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -83,62 +84,6 @@ impl InputSpec {
     pub const fn optional(mut self) -> Self {
         self.optional = true;
         self
-    }
-}
-
-/// Where an artifact is published. Every artifact is also cached.
-#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Publish {
-    /// `results/tables/<id>.csv`, `.md` and `.tex` (a table artifact).
-    Table(String),
-    /// `results/models/<id>.json` (a value artifact).
-    Model(String),
-    /// `paper_figures/<id>.png` and `.svg`, with the figure's data and
-    /// description in `results/figures/<id>.csv` and `.json` (a figure artifact).
-    Figure(String),
-    /// `results/<relative path>` (a text or value artifact), e.g. `REPORT.md`.
-    Results(String),
-    /// `results/artifacts/<step>/<name>.json`: typed data other steps consume.
-    Internal,
-}
-
-/// One artifact a step declares, known before it runs (so `dag`, `status` and
-/// reference checking work without running anything).
-#[derive(Debug, Clone)]
-pub struct OutputSpec {
-    pub name: String,
-    pub doc: String,
-    pub publish: Publish,
-}
-
-impl OutputSpec {
-    pub fn new(name: impl Into<String>, publish: Publish, doc: impl Into<String>) -> Self {
-        Self {
-            name: name.into(),
-            doc: doc.into(),
-            publish,
-        }
-    }
-
-    /// A table published under its own name as id (`table_4_1`).
-    pub fn table(id: &str, doc: impl Into<String>) -> Self {
-        Self::new(id, Publish::Table(id.to_owned()), doc)
-    }
-
-    /// A figure published under its own name as id (`fig_4_10`).
-    pub fn figure(id: &str, doc: impl Into<String>) -> Self {
-        Self::new(id, Publish::Figure(id.to_owned()), doc)
-    }
-
-    /// A model published under its own name as id (`eq_6_40`).
-    pub fn model(id: &str, doc: impl Into<String>) -> Self {
-        Self::new(id, Publish::Model(id.to_owned()), doc)
-    }
-
-    /// Typed data for downstream steps.
-    pub fn internal(name: &str, doc: impl Into<String>) -> Self {
-        Self::new(name, Publish::Internal, doc)
     }
 }
 

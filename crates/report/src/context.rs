@@ -8,10 +8,6 @@ use mavpc_render::tables::{Cell, Table};
 use serde::de::DeserializeOwned;
 use std::collections::BTreeMap;
 
-/// A chapter's assessments: the assessment of a published item, or None if
-/// the item is not the chapter's.
-pub type AssessFn = fn(&Context, &PublishedEntry) -> Option<crate::assess::Assessment>;
-
 /// One compared number.
 #[derive(Debug, Clone)]
 pub struct Comparison {
@@ -28,7 +24,7 @@ pub struct Comparison {
     pub tolerance: String,
     pub within: bool,
     /// The comparison's own evidence class, where it differs from its item's.
-    pub evidence: Option<crate::assess::Evidence>,
+    pub evidence: Option<crate::evidence::Evidence>,
 }
 
 /// Everything the entries can read.

@@ -9,6 +9,7 @@
 pub mod assess;
 pub mod comparison;
 pub mod context;
+pub mod evidence;
 pub mod render;
 
 use assess::{Assessment, Verdict};

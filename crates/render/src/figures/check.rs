@@ -268,7 +268,10 @@ fn panel_text(panel: &Panel, pl: &PanelLayout, push: &mut impl FnMut(Rule, Strin
         if w > room {
             push(
                 Rule::TextDoesNotFit,
-                format!("{name} label \"{}\" is {w:.0} px, the axis {room:.0} px", short(label)),
+                format!(
+                    "{name} label \"{}\" is {w:.0} px, the axis {room:.0} px",
+                    short(label)
+                ),
             );
         }
     }
@@ -350,7 +353,9 @@ fn float_noise(t: &str) -> bool {
         .skip(1)
         .any(|d| d.chars().take_while(|c| c.is_ascii_digit()).count() >= 7);
     let e_notation = chars.windows(3).any(|w| {
-        w[0].is_ascii_digit() && (w[1] == 'e' || w[1] == 'E') && (w[2] == '-' || w[2].is_ascii_digit())
+        w[0].is_ascii_digit()
+            && (w[1] == 'e' || w[1] == 'E')
+            && (w[2] == '-' || w[2].is_ascii_digit())
     });
     long_decimals || e_notation
 }
@@ -382,7 +387,9 @@ mod tests {
         assert!(rules(&clipped).contains(&Rule::DataOutsideAxes));
         let declared = Figure::single(
             "Clipped on purpose",
-            line_panel().y_range(0.0, 50.0).clipping("zoom on the start"),
+            line_panel()
+                .y_range(0.0, 50.0)
+                .clipping("zoom on the start"),
         )
         .declare(1, &[1]);
         assert!(!rules(&declared).contains(&Rule::DataOutsideAxes));
@@ -391,10 +398,17 @@ mod tests {
     #[test]
     fn text_rules() {
         let p = Panel::new("Λ_LE sweep of run a2_l500_nu1.00", "x", "U (m/s)")
-            .with(Series::line("3.5000000000000004 %", &[0.0, 1.0], &[0.0, 1.0]))
+            .with(Series::line(
+                "3.5000000000000004 %",
+                &[0.0, 1.0],
+                &[0.0, 1.0],
+            ))
             .with(Series::line("pg=spectral", &[0.0, 1.0], &[1.0, 0.0]));
         let findings = check(&Figure::single("Σ_{k≥1} {bad}", p).declare(1, &[2]));
-        let raw = findings.iter().filter(|f| f.rule == Rule::RawMarkup).count();
+        let raw = findings
+            .iter()
+            .filter(|f| f.rule == Rule::RawMarkup)
+            .count();
         assert_eq!(raw, 4, "{findings:#?}");
         assert!(findings.iter().any(|f| f.rule == Rule::AxisWithoutUnit));
         assert!(markup_problems("x_POI (m), σ̂_u, 10^{-4}, ζ (–)").is_empty());
@@ -409,7 +423,10 @@ mod tests {
         assert!(rules(&fig).contains(&Rule::Spec));
         let fig = Figure::single("Undeclared", line_panel());
         assert!(!rules(&fig).contains(&Rule::Spec));
-        let hidden = Figure::single("Hidden legend", line_panel().legend(crate::figures::Legend::Hidden));
+        let hidden = Figure::single(
+            "Hidden legend",
+            line_panel().legend(crate::figures::Legend::Hidden),
+        );
         assert!(rules(&hidden.declare(1, &[1])).contains(&Rule::Spec));
     }
 
@@ -422,7 +439,14 @@ mod tests {
             let y: Vec<f64> = x.iter().map(|v| f64::from(k) + 0.1 * v).collect();
             p.push(Series::line(format!("curve {k}"), &x, &y));
         }
-        p.push(Series::new("zone", SeriesKind::Rect { x: [0.0, 10.0], y: [0.0, 12.0], filled: true }));
+        p.push(Series::new(
+            "zone",
+            SeriesKind::Rect {
+                x: [0.0, 10.0],
+                y: [0.0, 12.0],
+                filled: true,
+            },
+        ));
         let fig = Figure::single("Crowded", p).declare(1, &[13]);
         let layout = layout::figure_layout(&fig);
         assert!(layout.panels[0].legend.as_ref().unwrap().outside);

@@ -113,7 +113,8 @@ pub fn figure_layout(fig: &Figure) -> FigureLayout {
     let w = f64::from(fig.width_px);
     let h = f64::from(fig.height_px);
     let caption_lines = text::wrap(&fig.caption, style::TITLE_SIZE, w - 24.0);
-    let caption_h = CAPTION_TOP + text::line_height_px(style::TITLE_SIZE) * caption_lines.len() as f64;
+    let caption_h =
+        CAPTION_TOP + text::line_height_px(style::TITLE_SIZE) * caption_lines.len() as f64;
     let footnote_lines = fig
         .footnote
         .as_deref()
@@ -174,7 +175,11 @@ fn panel_layout(panel: &Panel, area: Rect) -> PanelLayout {
     } else {
         text::wrap(&panel.title, PANEL_TITLE_SIZE, area.width() - 16.0)
     };
-    let colorbar_w = if has_heatmap(panel) { COLORBAR_AREA } else { 0.0 };
+    let colorbar_w = if has_heatmap(panel) {
+        COLORBAR_AREA
+    } else {
+        0.0
+    };
     let plot_for = |right: f64| Rect {
         x0: area.x0 + Y_LABEL_AREA,
         y0: area.y0 + title_block_px(title_lines.len()) + 6.0,
@@ -513,9 +518,10 @@ pub fn axis_range(panel: &Panel, which: Extent) -> (f64, f64) {
     match axis.range {
         Some([lo, hi]) if axis.cover => {
             let (dl, dh) = data_range(panel, which);
-            let has_data = panel.series.iter().any(|s| {
-                series_values(s, which).iter().any(|v| v.is_finite())
-            });
+            let has_data = panel
+                .series
+                .iter()
+                .any(|s| series_values(s, which).iter().any(|v| v.is_finite()));
             if has_data {
                 let lo = if dl < lo { dl } else { lo };
                 let hi = if dh > hi { dh } else { hi };

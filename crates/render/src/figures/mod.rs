@@ -387,9 +387,18 @@ pub fn data_csv(fig: &Figure) -> String {
             let mut row = |kind: &str, v: [Option<f64>; 5]| {
                 let cells: Vec<String> = v
                     .iter()
-                    .map(|c| c.filter(|x| x.is_finite()).map(|x| x.to_string()).unwrap_or_default())
+                    .map(|c| {
+                        c.filter(|x| x.is_finite())
+                            .map(|x| x.to_string())
+                            .unwrap_or_default()
+                    })
                     .collect();
-                out.push_str(&format!("{},{},{label},{kind},{}\n", p + 1, s + 1, cells.join(",")));
+                out.push_str(&format!(
+                    "{},{},{label},{kind},{}\n",
+                    p + 1,
+                    s + 1,
+                    cells.join(",")
+                ));
             };
             data_rows(&series.kind, &mut row);
         }
@@ -411,7 +420,10 @@ fn data_rows(kind: &SeriesKind, row: &mut impl FnMut(&str, [Option<f64>; 5])) {
             }
         }
         SeriesKind::ErrorBars { points } => points.iter().for_each(|p| {
-            row("error_bars", [Some(p[0]), Some(p[1]), Some(p[2]), Some(p[3]), None])
+            row(
+                "error_bars",
+                [Some(p[0]), Some(p[1]), Some(p[2]), Some(p[3]), None],
+            )
         }),
         SeriesKind::Rect { x, y, .. } => {
             for (a, b) in [(x[0], y[0]), (x[1], y[0]), (x[1], y[1]), (x[0], y[1])] {
@@ -455,7 +467,10 @@ mod nan {
     }
 
     pub fn values<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
-        Ok(Vec::<Value>::deserialize(d)?.iter().map(Value::get).collect())
+        Ok(Vec::<Value>::deserialize(d)?
+            .iter()
+            .map(Value::get)
+            .collect())
     }
 
     pub fn points<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<[f64; 2]>, D::Error> {
@@ -470,6 +485,9 @@ mod nan {
 
     pub fn grid<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Vec<f64>>, D::Error> {
         let raw = Vec::<Vec<Value>>::deserialize(d)?;
-        Ok(raw.iter().map(|r| r.iter().map(Value::get).collect()).collect())
+        Ok(raw
+            .iter()
+            .map(|r| r.iter().map(Value::get).collect())
+            .collect())
     }
 }

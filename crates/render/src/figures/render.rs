@@ -55,9 +55,7 @@ pub fn render_png(fig: &Figure) -> Result<Vec<u8>, RenderError> {
         let mut encoder = png::Encoder::new(&mut out, w, h);
         encoder.set_color(png::ColorType::Rgb);
         encoder.set_depth(png::BitDepth::Eight);
-        let mut writer = encoder
-            .write_header()
-            .map_err(|e| png_err(e.to_string()))?;
+        let mut writer = encoder.write_header().map_err(|e| png_err(e.to_string()))?;
         writer
             .write_image_data(&rgb)
             .map_err(|e| png_err(e.to_string()))?;
@@ -126,7 +124,14 @@ fn draw(root: &Area, fig: &Figure, layout: &FigureLayout) -> DrawResult {
     let grey = RGBColor(64, 64, 64);
     for (k, line) in layout.footnote_lines.iter().enumerate() {
         let y = layout.footnote_top + 4.0 + foot_line * k as f64;
-        rich_text(root, line, (12.0, y), style::FOOTNOTE_SIZE, grey, Align::Left)?;
+        rich_text(
+            root,
+            line,
+            (12.0, y),
+            style::FOOTNOTE_SIZE,
+            grey,
+            Align::Left,
+        )?;
     }
     Ok(())
 }
@@ -170,7 +175,11 @@ fn rich_text(
             ),
             _ => ((at.0 + advance, at.1 + drop), base),
         };
-        root.draw_text(&run.text, &font, (pos.0.round() as i32, pos.1.round() as i32))?;
+        root.draw_text(
+            &run.text,
+            &font,
+            (pos.0.round() as i32, pos.1.round() as i32),
+        )?;
         advance += text::width_px(&run.text, s);
     }
     Ok(())
@@ -181,7 +190,14 @@ fn draw_panel(root: &Area, panel: &Panel, pl: &PanelLayout) -> DrawResult {
     let line = text::line_height_px(layout::PANEL_TITLE_SIZE);
     for (k, t) in pl.title_lines.iter().enumerate() {
         let y = pl.area.y0 + 4.0 + line * k as f64;
-        rich_text(root, t, (centre, y), layout::PANEL_TITLE_SIZE, BLACK, Align::Centre)?;
+        rich_text(
+            root,
+            t,
+            (centre, y),
+            layout::PANEL_TITLE_SIZE,
+            BLACK,
+            Align::Centre,
+        )?;
     }
     draw_mesh(root, panel, pl)?;
     let plot_area = pl.plot;
@@ -195,8 +211,22 @@ fn draw_panel(root: &Area, panel: &Panel, pl: &PanelLayout) -> DrawResult {
     ))?;
     let x_mid = 0.5 * (pl.plot.x0 + pl.plot.x1);
     let y_mid = 0.5 * (pl.plot.y0 + pl.plot.y1);
-    rich_text(root, &panel.x.label, (x_mid, pl.plot.y1 + 24.0), style::LABEL_SIZE, BLACK, Align::Centre)?;
-    rich_text(root, &panel.y.label, (pl.area.x0 + 2.0, y_mid), style::LABEL_SIZE, BLACK, Align::Vertical)?;
+    rich_text(
+        root,
+        &panel.x.label,
+        (x_mid, pl.plot.y1 + 24.0),
+        style::LABEL_SIZE,
+        BLACK,
+        Align::Centre,
+    )?;
+    rich_text(
+        root,
+        &panel.y.label,
+        (pl.area.x0 + 2.0, y_mid),
+        style::LABEL_SIZE,
+        BLACK,
+        Align::Vertical,
+    )?;
     if let Some(bar) = &pl.colorbar {
         draw_colorbar(root, panel, bar)?;
     }
@@ -214,7 +244,10 @@ fn px(x: f64, y: f64) -> (i32, i32) {
 fn draw_mesh(root: &Area, panel: &Panel, pl: &PanelLayout) -> DrawResult {
     let area = root.clone().shrink(
         px(pl.area.x0, pl.area.y0),
-        (pl.area.width().round() as u32, pl.area.height().round() as u32),
+        (
+            pl.area.width().round() as u32,
+            pl.area.height().round() as u32,
+        ),
     );
     let mut builder = ChartBuilder::on(&area);
     builder
@@ -229,13 +262,17 @@ fn draw_mesh(root: &Area, panel: &Panel, pl: &PanelLayout) -> DrawResult {
         (Scale::Linear, Scale::Linear) => mesh(builder.build_cartesian_2d(x, y)?, pl),
         (Scale::Log10, Scale::Linear) => mesh(builder.build_cartesian_2d(x.log_scale(), y)?, pl),
         (Scale::Linear, Scale::Log10) => mesh(builder.build_cartesian_2d(x, y.log_scale())?, pl),
-        (Scale::Log10, Scale::Log10) => {
-            mesh(builder.build_cartesian_2d(x.log_scale(), y.log_scale())?, pl)
-        }
+        (Scale::Log10, Scale::Log10) => mesh(
+            builder.build_cartesian_2d(x.log_scale(), y.log_scale())?,
+            pl,
+        ),
     }
 }
 
-fn mesh<X, Y>(mut chart: ChartContext<'_, SVGBackend<'_>, Cartesian2d<X, Y>>, pl: &PanelLayout) -> DrawResult
+fn mesh<X, Y>(
+    mut chart: ChartContext<'_, SVGBackend<'_>, Cartesian2d<X, Y>>,
+    pl: &PanelLayout,
+) -> DrawResult
 where
     X: plotters::coord::ranged1d::Ranged<ValueType = f64>
         + plotters::coord::ranged1d::ValueFormatter<f64>,
@@ -283,7 +320,13 @@ fn stroke(color: RGBColor) -> ShapeStyle {
 }
 
 /// Draws one series in pixel coordinates, clipped to the plot rectangle.
-fn draw_series(root: &Area, series: &Series, index: usize, pl: &PanelLayout, plot: &Rect) -> DrawResult {
+fn draw_series(
+    root: &Area,
+    series: &Series,
+    index: usize,
+    pl: &PanelLayout,
+    plot: &Rect,
+) -> DrawResult {
     let color = palette(series.color.unwrap_or(index));
     let to_px = |p: (f64, f64)| (pl.x.px(p.0), pl.y.px(p.1));
     match &series.kind {
@@ -313,7 +356,11 @@ fn draw_series(root: &Area, series: &Series, index: usize, pl: &PanelLayout, plo
         }
         SeriesKind::Band { .. } | SeriesKind::Rect { filled: true, .. } => {
             let poly: Vec<(f64, f64)> = layout::outline(series).into_iter().map(to_px).collect();
-            let alpha = if matches!(series.kind, SeriesKind::Band { .. }) { 0.22 } else { 0.25 };
+            let alpha = if matches!(series.kind, SeriesKind::Band { .. }) {
+                0.22
+            } else {
+                0.25
+            };
             let clipped = clip_polygon(&poly, plot);
             if clipped.len() >= 3 {
                 root.draw(&Polygon::new(
@@ -324,24 +371,43 @@ fn draw_series(root: &Area, series: &Series, index: usize, pl: &PanelLayout, plo
             Ok(())
         }
         SeriesKind::Rect { .. } => {
-            let mut poly: Vec<(f64, f64)> = layout::outline(series).into_iter().map(to_px).collect();
+            let mut poly: Vec<(f64, f64)> =
+                layout::outline(series).into_iter().map(to_px).collect();
             poly.push(poly[0]);
             polyline(root, &poly, series.dash, color, plot)
         }
         SeriesKind::Heatmap { x, y, z } => draw_heatmap(root, pl, x, y, z),
         SeriesKind::VLine { x } => {
             let v = pl.x.px(*x);
-            polyline(root, &[(v, plot.y0), (v, plot.y1)], series.dash, color, plot)
+            polyline(
+                root,
+                &[(v, plot.y0), (v, plot.y1)],
+                series.dash,
+                color,
+                plot,
+            )
         }
         SeriesKind::HLine { y } => {
             let v = pl.y.px(*y);
-            polyline(root, &[(plot.x0, v), (plot.x1, v)], series.dash, color, plot)
+            polyline(
+                root,
+                &[(plot.x0, v), (plot.x1, v)],
+                series.dash,
+                color,
+                plot,
+            )
         }
     }
 }
 
 /// A polyline (non-finite points break it) clipped to `plot`, in `dash`.
-fn polyline(root: &Area, pts: &[(f64, f64)], dash: Dash, color: RGBColor, plot: &Rect) -> DrawResult {
+fn polyline(
+    root: &Area,
+    pts: &[(f64, f64)],
+    dash: Dash,
+    color: RGBColor,
+    plot: &Rect,
+) -> DrawResult {
     for piece in clipped_pieces(pts, plot) {
         for run in dash_runs(&piece, dash) {
             if run.len() >= 2 {
@@ -433,7 +499,11 @@ fn dash_runs(pts: &[(f64, f64)], dash: Dash) -> Vec<Vec<(f64, f64)>> {
 
 /// Sutherland–Hodgman: the part of polygon `poly` inside `r`.
 fn clip_polygon(poly: &[(f64, f64)], r: &Rect) -> Vec<(f64, f64)> {
-    let mut out: Vec<(f64, f64)> = poly.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+    let mut out: Vec<(f64, f64)> = poly
+        .iter()
+        .copied()
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .collect();
     let edges: [(fn((f64, f64), &Rect) -> bool, usize, f64); 4] = [
         (|p, r| p.0 >= r.x0, 0, r.x0),
         (|p, r| p.0 <= r.x1, 0, r.x1),
@@ -482,7 +552,11 @@ const HEAT_CELL_PX: f64 = 4.0;
 
 /// The largest finite value of a field (the top of its colour scale).
 fn field_max(z: &[Vec<f64>]) -> f64 {
-    z.iter().flatten().copied().filter(|v| v.is_finite()).fold(0.0, f64::max)
+    z.iter()
+        .flatten()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
 }
 
 /// A scalar field on the viridis scale from 0 to its maximum, interpolated
@@ -492,7 +566,10 @@ fn draw_heatmap(root: &Area, pl: &PanelLayout, x: &[f64], y: &[f64], z: &[Vec<f6
     if z_max <= 0.0 || x.len() < 2 || y.len() < 2 {
         return Ok(());
     }
-    let (x0, x1) = (pl.x.px(x[0]).max(pl.plot.x0), pl.x.px(x[x.len() - 1]).min(pl.plot.x1));
+    let (x0, x1) = (
+        pl.x.px(x[0]).max(pl.plot.x0),
+        pl.x.px(x[x.len() - 1]).min(pl.plot.x1),
+    );
     let (ya, yb) = (pl.y.px(y[0]), pl.y.px(y[y.len() - 1]));
     let (y0, y1) = (ya.min(yb).max(pl.plot.y0), ya.max(yb).min(pl.plot.y1));
     let mut cells = Vec::new();
@@ -500,7 +577,10 @@ fn draw_heatmap(root: &Area, pl: &PanelLayout, x: &[f64], y: &[f64], z: &[Vec<f6
     while cy < y1 {
         let mut cx = x0;
         while cx < x1 {
-            let (vx, vy) = (inverse(&pl.x, cx + 0.5 * HEAT_CELL_PX), inverse(&pl.y, cy + 0.5 * HEAT_CELL_PX));
+            let (vx, vy) = (
+                inverse(&pl.x, cx + 0.5 * HEAT_CELL_PX),
+                inverse(&pl.y, cy + 0.5 * HEAT_CELL_PX),
+            );
             let v = bilinear(x, y, z, vx, vy);
             if v.is_finite() && v > 0.0 {
                 let c = ViridisRGB::get_color_normalized(v, 0.0, z_max);
@@ -533,14 +613,23 @@ fn bilinear(x: &[f64], y: &[f64], z: &[Vec<f64>], vx: f64, vy: f64) -> f64 {
         let ascending = c[c.len() - 1] >= c[0];
         (0..c.len() - 1).find_map(|i| {
             let (a, b) = (c[i], c[i + 1]);
-            let inside = if ascending { (a..=b).contains(&v) } else { (b..=a).contains(&v) };
+            let inside = if ascending {
+                (a..=b).contains(&v)
+            } else {
+                (b..=a).contains(&v)
+            };
             inside.then(|| (i, if b == a { 0.0 } else { (v - a) / (b - a) }))
         })
     };
     let (Some((j, tx)), Some((i, ty))) = (find(x, vx), find(y, vy)) else {
         return f64::NAN;
     };
-    let at = |r: usize, c: usize| z.get(r).and_then(|row| row.get(c)).copied().unwrap_or(f64::NAN);
+    let at = |r: usize, c: usize| {
+        z.get(r)
+            .and_then(|row| row.get(c))
+            .copied()
+            .unwrap_or(f64::NAN)
+    };
     let top = at(i, j) * (1.0 - tx) + at(i, j + 1) * tx;
     let bottom = at(i + 1, j) * (1.0 - tx) + at(i + 1, j + 1) * tx;
     top * (1.0 - ty) + bottom * ty
@@ -561,43 +650,95 @@ fn draw_colorbar(root: &Area, panel: &Panel, bar: &Rect) -> DrawResult {
         let t1 = (k + 1) as f64 / steps as f64;
         let c = ViridisRGB::get_color_normalized(t0 + 0.5 / steps as f64, 0.0, 1.0);
         let (ya, yb) = (bar.y1 - t0 * bar.height(), bar.y1 - t1 * bar.height());
-        root.draw(&Rectangle::new([px(bar.x0, yb), px(bar.x1, ya)], c.filled()))?;
+        root.draw(&Rectangle::new(
+            [px(bar.x0, yb), px(bar.x1, ya)],
+            c.filled(),
+        ))?;
     }
-    root.draw(&Rectangle::new([px(bar.x0, bar.y0), px(bar.x1, bar.y1)], BLACK.mix(0.6).stroke_width(1)))?;
+    root.draw(&Rectangle::new(
+        [px(bar.x0, bar.y0), px(bar.x1, bar.y1)],
+        BLACK.mix(0.6).stroke_width(1),
+    ))?;
     for k in 0..=4 {
         let t = k as f64 / 4.0;
         let y = bar.y1 - t * bar.height();
-        root.draw(&PathElement::new(vec![px(bar.x1, y), px(bar.x1 + 4.0, y)], BLACK.stroke_width(1)))?;
+        root.draw(&PathElement::new(
+            vec![px(bar.x1, y), px(bar.x1 + 4.0, y)],
+            BLACK.stroke_width(1),
+        ))?;
         let label = text::format_number(t * z_max, 2);
-        rich_text(root, &label, (bar.x1 + 6.0, y - 8.0), style::TICK_SIZE, BLACK, Align::Left)?;
+        rich_text(
+            root,
+            &label,
+            (bar.x1 + 6.0, y - 8.0),
+            style::TICK_SIZE,
+            BLACK,
+            Align::Left,
+        )?;
     }
     let title = if label.is_empty() { "density" } else { label };
     let mid = 0.5 * (bar.y0 + bar.y1);
-    rich_text(root, title, (bar.x1 + 52.0, mid), style::TICK_SIZE, BLACK, Align::Vertical)
+    rich_text(
+        root,
+        title,
+        (bar.x1 + 52.0, mid),
+        style::TICK_SIZE,
+        BLACK,
+        Align::Vertical,
+    )
 }
 
 /// The legend: an opaque box with a sample of each series drawn as the
 /// series is (line style, marker or swatch) and its label.
 fn draw_legend(root: &Area, panel: &Panel, legend: &layout::LegendBox) -> DrawResult {
     let r = legend.rect;
-    root.draw(&Rectangle::new([px(r.x0, r.y0), px(r.x1, r.y1)], WHITE.filled()))?;
-    root.draw(&Rectangle::new([px(r.x0, r.y0), px(r.x1, r.y1)], BLACK.mix(0.4).stroke_width(1)))?;
+    root.draw(&Rectangle::new(
+        [px(r.x0, r.y0), px(r.x1, r.y1)],
+        WHITE.filled(),
+    ))?;
+    root.draw(&Rectangle::new(
+        [px(r.x0, r.y0), px(r.x1, r.y1)],
+        BLACK.mix(0.4).stroke_width(1),
+    ))?;
     let everywhere = r.inflate(1000.0);
     for (row, &i) in legend.entries.iter().enumerate() {
         let series = &panel.series[i];
         let color = palette(series.color.unwrap_or(i));
         let cy = r.y0 + layout::LEGEND_PAD + layout::LEGEND_ROW * (row as f64 + 0.5);
-        let (sx0, sx1) = (r.x0 + layout::LEGEND_PAD, r.x0 + layout::LEGEND_PAD + layout::LEGEND_SAMPLE);
+        let (sx0, sx1) = (
+            r.x0 + layout::LEGEND_PAD,
+            r.x0 + layout::LEGEND_PAD + layout::LEGEND_SAMPLE,
+        );
         match &series.kind {
-            SeriesKind::Markers { marker, .. } => draw_marker(root, px(0.5 * (sx0 + sx1), cy), *marker, color)?,
-            SeriesKind::ErrorBars { .. } => draw_marker(root, px(0.5 * (sx0 + sx1), cy), Marker::Circle, color)?,
-            SeriesKind::Band { .. } | SeriesKind::Rect { filled: true, .. } => {
-                root.draw(&Rectangle::new([px(sx0, cy - 5.0), px(sx1, cy + 5.0)], color.mix(0.4).filled()))?
+            SeriesKind::Markers { marker, .. } => {
+                draw_marker(root, px(0.5 * (sx0 + sx1), cy), *marker, color)?
             }
-            _ => polyline(root, &[(sx0, cy), (sx1, cy)], series.dash, color, &everywhere)?,
+            SeriesKind::ErrorBars { .. } => {
+                draw_marker(root, px(0.5 * (sx0 + sx1), cy), Marker::Circle, color)?
+            }
+            SeriesKind::Band { .. } | SeriesKind::Rect { filled: true, .. } => {
+                root.draw(&Rectangle::new(
+                    [px(sx0, cy - 5.0), px(sx1, cy + 5.0)],
+                    color.mix(0.4).filled(),
+                ))?
+            }
+            _ => polyline(
+                root,
+                &[(sx0, cy), (sx1, cy)],
+                series.dash,
+                color,
+                &everywhere,
+            )?,
         }
         let tx = sx1 + layout::LEGEND_PAD;
-        rich_text(root, &series.label, (tx, cy - 9.0), style::LEGEND_SIZE, BLACK, Align::Left)?;
+        rich_text(
+            root,
+            &series.label,
+            (tx, cy - 9.0),
+            style::LEGEND_SIZE,
+            BLACK,
+            Align::Left,
+        )?;
     }
     Ok(())
 }
@@ -628,7 +769,11 @@ mod tests {
         let log = Panel::new("spectrum", "k (1/m)", "Φ (m^3/s^2)")
             .x_log()
             .y_log()
-            .with(Series::line("Φ", &[0.01, 0.1, 1.0, 10.0], &[1.0, 0.9, 0.1, 0.001]));
+            .with(Series::line(
+                "Φ",
+                &[0.01, 0.1, 1.0, 10.0],
+                &[1.0, 0.9, 0.1, 0.001],
+            ));
         Figure::grid("test figure", 2, vec![panel, heat, log]).with_footnote("reconstructed data")
     }
 
@@ -636,10 +781,16 @@ mod tests {
     fn renders_deterministic_png_and_svg() {
         let fig = sample();
         let png1 = render_png(&fig).unwrap();
-        assert_eq!(png1, render_png(&fig).unwrap(), "PNG rendering must be deterministic");
+        assert_eq!(
+            png1,
+            render_png(&fig).unwrap(),
+            "PNG rendering must be deterministic"
+        );
         assert_eq!(&png1[1..4], b"PNG");
         let svg = render_svg(&fig).unwrap();
-        assert!(svg.starts_with("<svg") && svg.contains("reconstructed data") && svg.contains("mean"));
+        assert!(
+            svg.starts_with("<svg") && svg.contains("reconstructed data") && svg.contains("mean")
+        );
         assert_eq!(svg, render_svg(&fig).unwrap());
         // Subscripts are their own text runs; log ticks read 10⁻².
         assert!(svg.contains(">POI\n") && svg.contains("10⁻²"), "{svg}");
@@ -647,9 +798,29 @@ mod tests {
 
     #[test]
     fn lines_are_clipped_to_the_axes_and_dashed_across_vertices() {
-        let r = Rect { x0: 0.0, y0: 0.0, x1: 10.0, y1: 10.0 };
-        let pieces = clipped_pieces(&[(-5.0, 5.0), (5.0, 5.0), (5.0, 20.0), (6.0, 20.0), (6.0, 5.0)], &r);
-        assert_eq!(pieces, vec![vec![(0.0, 5.0), (5.0, 5.0), (5.0, 10.0)], vec![(6.0, 10.0), (6.0, 5.0)]]);
+        let r = Rect {
+            x0: 0.0,
+            y0: 0.0,
+            x1: 10.0,
+            y1: 10.0,
+        };
+        let pieces = clipped_pieces(
+            &[
+                (-5.0, 5.0),
+                (5.0, 5.0),
+                (5.0, 20.0),
+                (6.0, 20.0),
+                (6.0, 5.0),
+            ],
+            &r,
+        );
+        assert_eq!(
+            pieces,
+            vec![
+                vec![(0.0, 5.0), (5.0, 5.0), (5.0, 10.0)],
+                vec![(6.0, 10.0), (6.0, 5.0)]
+            ]
+        );
         let runs = dash_runs(&[(0.0, 0.0), (20.0, 0.0), (20.0, 20.0)], Dash::DashDot);
         // 10 on, 4 off, 2 on, 4 off, then 10 on across the corner at 20.
         assert_eq!(runs[0], vec![(0.0, 0.0), (10.0, 0.0)]);

@@ -192,7 +192,11 @@ pub fn line_height_px(size: f64) -> f64 {
 /// 10⁻³…10⁵ (legends and notes; `3.5000000000000004` is `3.5`).
 pub fn format_number(v: f64, significant: usize) -> String {
     if !v.is_finite() {
-        return if v.is_nan() { "–".into() } else { "∞".into() };
+        return if v.is_nan() {
+            "–".into()
+        } else {
+            "∞".into()
+        };
     }
     if v == 0.0 {
         return "0".into();
@@ -203,7 +207,11 @@ pub fn format_number(v: f64, significant: usize) -> String {
         let mantissa = v / 10f64.powi(exponent);
         let m = trim_decimal(&format!("{mantissa:.*}", significant - 1));
         return if m == "1" || m == "-1" {
-            format!("{}10^{{{}}}", if m == "-1" { "−" } else { "" }, minus(exponent))
+            format!(
+                "{}10^{{{}}}",
+                if m == "-1" { "−" } else { "" },
+                minus(exponent)
+            )
         } else {
             format!("{}×10^{{{}}}", minus_str(&m), minus(exponent))
         };
@@ -314,7 +322,10 @@ mod tests {
         // Underscores that are not markup stay text.
         assert_eq!(plain("a _ b"), "a _ b");
         assert_eq!(plain("_x"), "_x");
-        assert_eq!(plain("data/dynamic_reef_sweep.csv"), "data/dynamic_reef_sweep.csv");
+        assert_eq!(
+            plain("data/dynamic_reef_sweep.csv"),
+            "data/dynamic_reef_sweep.csv"
+        );
         assert_eq!(runs("(k1)_SP")[1].text, "SP");
     }
 

@@ -1111,7 +1111,12 @@ fn figure_6(data: &CaseData, typical: &RunCase, history: &TimeHistory, t_star: f
     let t = &history.time_s;
     let mut panels = Vec::new();
     // Case records the mean and variance of α, β, φ and r (Sec 3).
-    for v in [Variable::Alpha, Variable::Beta, Variable::Phi, Variable::YawRate] {
+    for v in [
+        Variable::Alpha,
+        Variable::Beta,
+        Variable::Phi,
+        Variable::YawRate,
+    ] {
         let (unit, factor) = physical(v, t_star);
         let s = symbol(v);
         let arms = [

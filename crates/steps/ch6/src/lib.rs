@@ -11,12 +11,14 @@ pub mod equation;
 pub mod linearize;
 mod modal_figures;
 pub mod modal_parametric;
+mod modal_params;
 
 pub use assess::assess;
 pub use avl_scaling::{AvlRatioScaling, AvlScalingParams, TrimSource};
 pub use bench::CASE as BENCH;
 pub use linearize::{Linearize, LinearizeParams};
-pub use modal_parametric::{ModalParametric, ModalParametricParams, NominalMode, NominalModes};
+pub use modal_parametric::{ModalParametric, NominalMode, NominalModes};
+pub use modal_params::ModalParametricParams;
 
 /// Registers this chapter's step kinds.
 pub fn register(registry: &mut mavpc_engine::Registry) {

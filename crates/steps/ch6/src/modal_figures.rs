@@ -2,7 +2,7 @@
 //! (Figs 6-1, 6-6), damping and frequency (Figs 6-2, 6-7) and mode shapes
 //! relative to θ (Figs 6-3…6-5, 6-8…6-10) against turbulence intensity.
 
-use crate::modal_parametric::{role_label, ModalParametricParams, ROLES};
+use crate::modal_params::{role_label, ModalParametricParams, ROLES};
 use mavpc_aero::longitudinal::{
     unwrap_phase_deg, ModalSweep, ModeRole, ModeShape, RelativeComponent,
 };
@@ -81,7 +81,9 @@ fn locus_panel(
             .y_range(y[0].min(py[0]), y[1].max(py[1]))
             .clipping("zoom on the phugoid: the short-period branches lie outside");
     } else {
-        panel = panel.x_range_covering(x[0], x[1]).y_range_covering(y[0], y[1]);
+        panel = panel
+            .x_range_covering(x[0], x[1])
+            .y_range_covering(y[0], y[1]);
     }
     let mut labelled = Vec::new();
     for b in &sweep.branches {
@@ -95,7 +97,12 @@ fn locus_panel(
         labelled.push(b.role);
         panel.push(Series::line(label, &re, &im).color(role_color(b.role)));
     }
-    panel.push(end_markers(sweep, false, p.intensity_min_pct, Marker::Circle));
+    panel.push(end_markers(
+        sweep,
+        false,
+        p.intensity_min_pct,
+        Marker::Circle,
+    ));
     panel.push(end_markers(sweep, true, p.intensity_max_pct, Marker::Cross));
     panel
 }
@@ -103,7 +110,11 @@ fn locus_panel(
 /// The real and imaginary extent of the phugoid branches, padded by 5 %.
 fn phugoid_extent(sweep: &ModalSweep) -> [[f64; 2]; 2] {
     let mut e = [[f64::INFINITY, f64::NEG_INFINITY]; 2];
-    for b in sweep.branches.iter().filter(|b| b.role != ModeRole::ShortPeriod) {
+    for b in sweep
+        .branches
+        .iter()
+        .filter(|b| b.role != ModeRole::ShortPeriod)
+    {
         for l in &b.eigenvalues {
             for (k, v) in [l.re, l.im].into_iter().enumerate() {
                 e[k] = [e[k][0].min(v), e[k][1].max(v)];
@@ -190,16 +201,8 @@ pub(crate) fn damping_frequency(
                     (false, _, ModeRole::PhugoidConvergent) => s.dash_dot(),
                 }
             };
-            damping.push(style(Series::line(
-                label,
-                &sweep.intensity_pct,
-                &zeta,
-            )));
-            frequency.push(style(Series::line(
-                label,
-                &sweep.intensity_pct,
-                &omega,
-            )));
+            damping.push(style(Series::line(label, &sweep.intensity_pct, &zeta)));
+            frequency.push(style(Series::line(label, &sweep.intensity_pct, &omega)));
         }
     }
     let keyed = [&mut damping, &mut frequency].map(|panel| {

@@ -505,20 +505,20 @@ fn comparison_figure(
             };
             let symbol = state_symbol(&s.name);
             Panel::new(symbol, "time (s)", format!("{symbol} ({unit})"))
-            .legend(Legend::UpperRight)
-            .with(Series::band("PC mean ± 3σ", t, &band(-1.0), &band(1.0)).color(0))
-            .with(Series::line("PC mean", t, &pc_mean).color(0))
-            .with(
-                Series::line("Monte Carlo mean", t, &mc_line(0.0))
-                    .color(1)
-                    .dashed(),
-            )
-            .with(
-                Series::line("Monte Carlo mean ± 3 sd", t, &mc_line(1.0))
-                    .color(1)
-                    .dotted(),
-            )
-            .with(Series::line("", t, &mc_line(-1.0)).color(1).dotted())
+                .legend(Legend::UpperRight)
+                .with(Series::band("PC mean ± 3σ", t, &band(-1.0), &band(1.0)).color(0))
+                .with(Series::line("PC mean", t, &pc_mean).color(0))
+                .with(
+                    Series::line("Monte Carlo mean", t, &mc_line(0.0))
+                        .color(1)
+                        .dashed(),
+                )
+                .with(
+                    Series::line("Monte Carlo mean ± 3 sd", t, &mc_line(1.0))
+                        .color(1)
+                        .dotted(),
+                )
+                .with(Series::line("", t, &mc_line(-1.0)).color(1).dotted())
         })
         .collect();
     Figure::grid(
@@ -697,13 +697,13 @@ fn scheduled_figure(
         "averaging time T (s)",
         "η (–)",
     )
-        .x_log()
-        .legend(Legend::UpperRight)
-        .with(
-            Series::new("", SeriesKind::HLine { y: 1.0 })
-                .color(7)
-                .dotted(),
-        );
+    .x_log()
+    .legend(Legend::UpperRight)
+    .with(
+        Series::new("", SeriesKind::HLine { y: 1.0 })
+            .color(7)
+            .dotted(),
+    );
     for (i, s) in model.states.iter().enumerate() {
         let y: Vec<f64> = runs.iter().map(|r| r.eta[i]).collect();
         let name = format!("η_{{{}}}", state_symbol(&s.name));

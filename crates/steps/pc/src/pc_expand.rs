@@ -475,11 +475,7 @@ fn eigenvalue_figure(
         lo.is_finite() && hi.is_finite() && lo < hi,
         "locus_intensity_min_pct {lo} and locus_intensity_max_pct {hi}: expected min < max"
     );
-    let centres: Vec<Complex> = standard
-        .physical
-        .iter()
-        .map(|m| m.eigenvalue)
-        .collect();
+    let centres: Vec<Complex> = standard.physical.iter().map(|m| m.eigenvalue).collect();
     let loci = parametric_loci(model, &centres, lo, hi)?;
     let panels = loci
         .iter()
@@ -493,7 +489,13 @@ fn eigenvalue_figure(
                 format!("expanded, {}", conv.convention.short_label()),
                 0,
             )];
-            series.extend(locus_series(upper, *centre, lo, hi, model.parameter_reference));
+            series.extend(locus_series(
+                upper,
+                *centre,
+                lo,
+                hi,
+                model.parameter_reference,
+            ));
             eigenvalue_panel(
                 if c == 0 {
                     "Short period modes"

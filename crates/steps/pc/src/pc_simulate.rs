@@ -527,9 +527,13 @@ fn bounds_grid(
     let mut panels = Vec::new();
     for (k, &number) in numbers.iter().enumerate() {
         let legend = if k == 0 { Legend::Auto } else { Legend::Hidden };
-        let mut panel = Panel::new(format!("Mode {number}"), "Time (s)", channels_label(channels))
-            .x_range(0.0, horizon)
-            .legend(legend);
+        let mut panel = Panel::new(
+            format!("Mode {number}"),
+            "Time (s)",
+            channels_label(channels),
+        )
+        .x_range(0.0, horizon)
+        .legend(legend);
         for (i, c) in channels.iter().enumerate() {
             let (t, m) = responses.window(number, i, horizon)?;
             let name = c.label.split(" (").next().unwrap_or(c.label);
