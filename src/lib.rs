@@ -34,5 +34,6 @@ pub fn bench_cases() -> Vec<BenchCase> {
         mavpc_steps_pc::BENCH_PC_COMPUTE,
         mavpc_steps_pc::BENCH_PC_VS_MONTE_CARLO,
         mavpc_steps_case1967::bench_case(),
+        mavpc_steps_ch78::germ_space::BENCH,
     ]
 }

@@ -3,8 +3,10 @@
 mod gen_mav;
 
 use gen_mav::*;
-use mavpc_aero::missions::{load_mission, parse_mission, Mission, MissionError};
-use mavpc_numerics::probability::{EventRule, Reconstruction};
+use mavpc_aero::missions::{
+    germ_space_mission, load_mission, parse_mission, surrogate_mission, Mission, MissionError,
+};
+use mavpc_numerics::probability::{EventRule, GermSpaceOptions, Reconstruction};
 use std::path::Path;
 
 fn mission(name: &str) -> Mission {
@@ -149,39 +151,76 @@ fn initial_condition_draws_are_seeded() {
     assert!(a[0][1].abs() > 0.0 && a[0][1].abs() <= 2.0 * 0.5);
 }
 
-/// The PC surrogate (the events decided on the expansion itself at
-/// equal-probability germ values) is the PC model's own probability: on the
-/// collision mission it must fall in the 99.9 % interval of Monte Carlo on the
-/// exact model for every first-level probability and for mission success,
-/// even where the Gaussian reconstruction of Algorithm 7.2 does not.
+/// The germ-space tree (every event a set of germ values of the PC
+/// surrogate, every probability the Gaussian measure of ξ-intervals) on both
+/// Chapter 8 missions: coherent (atoms ≥ 0 summing to 1), equal to the
+/// brute-force germ grid of 20 000 equal-probability nodes within its
+/// 1/(2N)-per-boundary resolution, and inside the 99.9 % Monte Carlo interval
+/// of the exact model for every probability that has conditioning paths,
+/// while Algorithm 7.2's tree on the sensing mission is not even coherent.
 #[test]
-fn pc_surrogate_matches_monte_carlo_on_the_collision_mission() {
-    let m = mission("collision");
-    let flight = closed_loop_flight(&m, false);
-    let run = evaluate(&flight, &m, Reconstruction::Gaussian);
-    let surrogate = mavpc_aero::missions::surrogate_mission(&flight, &m, &run.tree.events, 20_000)
-        .unwrap()
-        .unwrap();
-    let mc = monte_carlo(&flight, &m, &run, EventRule::AtPositionOfInterest, 4_000);
-    for k in 0..run.tree.events.len() {
-        let s = surrogate.conditional(k, &[], 1.0).probability;
-        let e = mc.conditional(k, &[], 3.29);
+fn germ_space_tree_is_coherent_and_matches_the_germ_grid_and_monte_carlo() {
+    for name in ["collision", "sensing"] {
+        let m = mission(name);
+        let flight = closed_loop_flight(&m, false);
+        let run = evaluate(&flight, &m, Reconstruction::Gaussian);
+        let events = &run.tree.events;
+        let g = germ_space_mission(&flight, &m, events, &GermSpaceOptions::default())
+            .unwrap()
+            .unwrap();
+        let check = g.total_probability_check();
         assert!(
-            s >= e.lower && s <= e.upper,
-            "{}: surrogate {s} vs {e:?}",
-            run.tree.events[k].name
+            check.min_atom >= -1e-12 && (check.atom_sum - 1.0).abs() < 1e-12,
+            "{name}: {check:?}"
         );
+        let n = 20_000u64;
+        let grid = surrogate_mission(&flight, &m, events, n).unwrap().unwrap();
+        let resolution = g.intervals.len() as f64 / (2.0 * n as f64) + 1e-12;
+        for (mask, (atom, count)) in g.atoms.iter().zip(&grid.mask_counts).enumerate() {
+            let brute = *count as f64 / n as f64;
+            assert!(
+                (atom - brute).abs() <= resolution,
+                "{name}: atom {mask:b}: {atom} vs germ grid {brute}"
+            );
+        }
+        let mc = monte_carlo(&flight, &m, &run, EventRule::AtPositionOfInterest, 4_000);
+        for row in run.tree.table_rows() {
+            let index = |n: &str| events.iter().position(|e| e.name == n).unwrap();
+            let given: Vec<usize> = row.given.iter().map(|n| index(n)).collect();
+            let e = mc.conditional(index(&row.event), &given, 3.29);
+            if e.n == 0 {
+                continue;
+            }
+            let p = g.conditional(index(&row.event), &given).unwrap();
+            assert!(
+                p >= e.lower && p <= e.upper,
+                "{name}: {} germ space {p} vs {e:?}",
+                row.label
+            );
+        }
+        let (p, e) = (
+            g.success_probability(&m.success.mission),
+            mc.success(&m.success.mission, 3.29),
+        );
+        assert!(p >= e.lower && p <= e.upper, "{name}: success {p} vs {e:?}");
     }
-    let s = surrogate.success(&m.success.mission, 1.0).probability;
-    let e = mc.success(&m.success.mission, 3.29);
-    assert!(s >= e.lower && s <= e.upper, "success {s} vs {e:?}");
+    let sensing = mission("sensing");
+    let flight = closed_loop_flight(&sensing, false);
+    let check = evaluate(&flight, &sensing, Reconstruction::Gaussian)
+        .tree
+        .total_probability_check();
+    assert!(check.min_atom < -1e-3, "Algorithm 7.2: {check:?}");
     // The point mass has no germ expansion.
     let demo = mission("ch7_demo");
     let pm = point_mass_flight(&demo);
     let pm_run = evaluate(&pm, &demo, Reconstruction::Gaussian);
+    let options = GermSpaceOptions::default();
     assert!(
-        mavpc_aero::missions::surrogate_mission(&pm, &demo, &pm_run.tree.events, 10)
+        germ_space_mission(&pm, &demo, &pm_run.tree.events, &options)
             .unwrap()
             .is_none()
     );
+    assert!(surrogate_mission(&pm, &demo, &pm_run.tree.events, 10)
+        .unwrap()
+        .is_none());
 }

@@ -10,8 +10,9 @@
 //!   x_E, y_E, φ and every other state come jointly from the PC coefficients.
 //!
 //! Both implement [`MissionFlight`]; [`evaluate_mission`] runs Algorithm 7.2
-//! on any of them and [`monte_carlo_mission`] counts the same events on
-//! sampled paths.
+//! on any of them, [`monte_carlo_mission`] counts the same events on
+//! sampled paths and [`germ_space_mission`] measures them exactly on the PC
+//! surrogate as sets of germ values.
 
 use super::{GaussianInitialState, Mission, RandomPcInitialConditions};
 use mavpc_numerics::control::{
@@ -23,8 +24,9 @@ use mavpc_numerics::polychaos::{
     expand, statistics, Basis, Family, Normalization, RandomParameter,
 };
 use mavpc_numerics::probability::{
-    evaluate_tree, events_from_screening, match_hermite_coefficients, monte_carlo_counts,
-    sample_rng, screen_zones, ConditionedState, EventGeometry, EventRule, MomentTrajectory,
+    evaluate_tree, event_mask, events_from_screening, germ_space_probabilities,
+    match_hermite_coefficients, monte_carlo_counts, sample_rng, screen_zones, ConditionedState,
+    EventGeometry, EventRule, GermSpaceOptions, GermSpaceProbabilities, MomentTrajectory,
     MonteCarloCounts, PathEvent, PathOptions, PathVariables, ProbabilityTree, Reconstruction,
     SampledPath, ScreenedZone,
 };
@@ -78,11 +80,9 @@ pub trait MissionFlight: Sync {
     /// of the model drawn from their distribution).
     fn sample_path(&self, seed: u64, index: u64) -> Result<SampledPath, String>;
 
-    /// For a PC model: the expansion itself evaluated at germ node `node` of
-    /// `n_nodes` equal-probability nodes ξ = Φ⁻¹((node + ½)/n_nodes) (the
-    /// midpoint rule in probability), a deterministic sample of the
-    /// distribution the expansion defines. None for other models.
-    fn surrogate_path(&self, _node: u64, _n_nodes: u64) -> Option<SampledPath> {
+    /// For a PC model: the expansion itself evaluated at germ value `xi`, the
+    /// path x(t, ξ) = Σ_k c_k(t) He_k(ξ) of the surrogate. None for other models.
+    fn surrogate_path(&self, _xi: f64) -> Option<SampledPath> {
         None
     }
 }
@@ -540,9 +540,7 @@ impl MissionFlight for PcClosedLoopFlight {
         })
     }
 
-    fn surrogate_path(&self, node: u64, n_nodes: u64) -> Option<SampledPath> {
-        use statrs::distribution::{ContinuousCDF, Normal};
-        let xi = Normal::standard().inverse_cdf((node as f64 + 0.5) / n_nodes as f64);
+    fn surrogate_path(&self, xi: f64) -> Option<SampledPath> {
         let he = Vector::from_vec(self.propagator.basis.evaluate(xi));
         let [x, y, roll] = self
             .path_coefficients
@@ -647,29 +645,49 @@ fn event_geometry(
 }
 
 /// The events of `events` decided on `n_nodes` surrogate paths of `flight`
-/// (see [`MissionFlight::surrogate_path`]): count ratios are the midpoint-rule
-/// probabilities of the PC model itself, with an error of at most 1/(2·n_nodes)
-/// per change of an event's outcome along ξ. None if the flight has no germ
-/// expansion.
+/// at the equal-probability germ nodes ξ_i = Φ⁻¹((i + ½)/n_nodes): a brute-force
+/// germ grid whose count ratios are the midpoint-rule probabilities of the PC
+/// model itself, with an error of at most 1/(2·n_nodes) per change of an
+/// event's outcome along ξ. None if the flight has no germ expansion.
 pub fn surrogate_mission(
     flight: &dyn MissionFlight,
     mission: &Mission,
     events: &[PathEvent],
     n_nodes: u64,
 ) -> Result<Option<MonteCarloCounts>, FlightError> {
-    if flight.surrogate_path(0, n_nodes.max(1)).is_none() {
+    use statrs::distribution::{ContinuousCDF, Normal};
+    if flight.surrogate_path(0.0).is_none() {
         return Ok(None);
     }
     let geometry = event_geometry(mission, events)?;
-    let mut counts = monte_carlo_counts(
-        &geometry,
-        &[EventRule::AtPositionOfInterest],
-        n_nodes,
-        |i| {
-            flight
-                .surrogate_path(i, n_nodes)
-                .ok_or_else(|| "no surrogate path".to_owned())
-        },
-    )?;
+    let n = n_nodes.max(1);
+    let mut counts = monte_carlo_counts(&geometry, &[EventRule::AtPositionOfInterest], n, |i| {
+        let xi = Normal::standard().inverse_cdf((i as f64 + 0.5) / n as f64);
+        flight
+            .surrogate_path(xi)
+            .ok_or_else(|| "no surrogate path".to_owned())
+    })?;
     Ok(counts.pop())
+}
+
+/// The events of `events` (at their POIs, Eq 7-17) as sets of germ values of
+/// the PC surrogate of `flight`, measured exactly (see
+/// [`germ_space_probabilities`]). None if the flight has no germ expansion.
+pub fn germ_space_mission(
+    flight: &dyn MissionFlight,
+    mission: &Mission,
+    events: &[PathEvent],
+    options: &GermSpaceOptions,
+) -> Result<Option<GermSpaceProbabilities>, FlightError> {
+    if flight.surrogate_path(0.0).is_none() {
+        return Ok(None);
+    }
+    let geometry = event_geometry(mission, events)?;
+    let names: Vec<String> = events.iter().map(|e| e.name.clone()).collect();
+    let mask_at = |xi: f64| {
+        flight.surrogate_path(xi).map_or(0, |path| {
+            event_mask(&path, &geometry, EventRule::AtPositionOfInterest).0
+        })
+    };
+    Ok(Some(germ_space_probabilities(&names, options, mask_at)?))
 }

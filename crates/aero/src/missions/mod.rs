@@ -11,9 +11,9 @@
 pub mod flight;
 
 pub use flight::{
-    evaluate_mission, monte_carlo_mission, path_variables, surrogate_mission, FlightError,
-    MissionEvaluation, MissionFlight, PcClosedLoopFlight, PointMassFlight, GERM_VARIABLE,
-    ROLL_STATE,
+    evaluate_mission, germ_space_mission, monte_carlo_mission, path_variables, surrogate_mission,
+    FlightError, MissionEvaluation, MissionFlight, PcClosedLoopFlight, PointMassFlight,
+    GERM_VARIABLE, ROLL_STATE,
 };
 
 use mavpc_numerics::control::{InputSignal, TimeGrid};

@@ -2,13 +2,15 @@
 //! conditional pdfs at a position of interest), Algorithm 7.2 (screening, box
 //! probabilities, truncated and renormalized pdfs, Eq 7-20 moment matching, the
 //! conditional-probability tree and mission success), the higher-moment
-//! reconstruction option, and a seeded Monte Carlo counter for validation.
+//! reconstruction option, a seeded Monte Carlo counter for validation, and the
+//! exact germ-space evaluation of a single-germ PC surrogate's event tree.
 //!
 //! Inputs are time series of moments ([`MomentTrajectory`]) and a re-simulation
 //! callback, so that the PC simulation (or any other propagator) can feed them.
 
 mod conditioning;
 mod crossing;
+mod germ_space;
 mod matching;
 mod monte_carlo;
 mod normal;
@@ -17,21 +19,24 @@ mod reconstruction;
 
 pub use conditioning::{Bound, ConditionedState, Region};
 pub use crossing::{crossing_time_pdf, CrossingOptions, CrossingTimePdf, PoiDistribution};
+pub use germ_space::{
+    germ_space_probabilities, GermInterval, GermSpaceOptions, GermSpaceProbabilities,
+};
 pub use matching::{
     hermite_to_monomial, hermite_values, match_hermite_coefficients, HermiteMomentMatch,
 };
 pub use monte_carlo::{
-    event_mask, monte_carlo_counts, sample_rng, wilson_interval, Estimate, EventGeometry,
-    EventRule, MonteCarloCounts, SampledPath,
+    event_mask, first_crossing, monte_carlo_counts, sample_rng, wilson_interval, Estimate,
+    EventGeometry, EventRule, MonteCarloCounts, SampledPath,
 };
 pub use normal::{
     bivariate_box_moments, gauss_hermite, gauss_legendre, normal_interval_moments, std_normal_cdf,
     std_normal_interval, std_normal_pdf, truncated_normal, TruncatedNormal,
 };
 pub use path::{
-    evaluate_tree, events_from_screening, screen_zones, PathEvent, PathOptions, PathVariables,
-    ProbabilityTree, ScreenedZone, ScreeningOptions, SuccessCriterion, TableRow,
-    TotalProbabilityCheck, TreeNode, Zone, ZoneKind,
+    chain_rule_atoms, evaluate_tree, events_from_screening, probability_label, screen_zones,
+    PathEvent, PathOptions, PathVariables, ProbabilityTree, ScreenedZone, ScreeningOptions,
+    SuccessCriterion, TableRow, TotalProbabilityCheck, TreeNode, Zone, ZoneKind,
 };
 pub use reconstruction::{reconstruct, MomentTrajectory, ReconstructedState, Reconstruction};
 

@@ -69,6 +69,17 @@ pub struct Estimate {
     pub n: u64,
 }
 
+/// Where the samples `x` first cross `x_poi` upwards: (i, f) with the
+/// crossing at x[i] + f·(x[i+1] − x[i]) (linear interpolation); (0, 0) if
+/// there is no such crossing but the path starts at or past it; None if it
+/// never gets there.
+pub fn first_crossing(x: &[f64], x_poi: f64) -> Option<(usize, f64)> {
+    (0..x.len().saturating_sub(1))
+        .find(|&i| x[i] < x_poi && x[i + 1] >= x_poi)
+        .map(|i| (i, (x_poi - x[i]) / (x[i + 1] - x[i])))
+        .or_else(|| x.first().is_some_and(|&x0| x0 >= x_poi).then_some((0, 0.0)))
+}
+
 /// Bitmask of the events that occur on `path`, and the events whose POI it never reached.
 pub fn event_mask(path: &SampledPath, events: &[EventGeometry], rule: EventRule) -> (u32, u32) {
     let mut mask = 0;
@@ -83,24 +94,13 @@ pub fn event_mask(path: &SampledPath, events: &[EventGeometry], rule: EventRule)
             series[i] + f * (series.get(i + 1).copied().unwrap_or(series[i]) - series[i])
         };
         let occurred = match rule {
-            EventRule::AtPositionOfInterest => {
-                let x = &path.x_m;
-                match (0..x.len().saturating_sub(1))
-                    .find(|&i| x[i] < g.event.poi_x_m && x[i + 1] >= g.event.poi_x_m)
-                {
-                    Some(i) => {
-                        let f = (g.event.poi_x_m - x[i]) / (x[i + 1] - x[i]);
-                        g.event.region.contains(|name| value(name, i, f))
-                    }
-                    None if x.first().is_some_and(|&x0| x0 >= g.event.poi_x_m) => {
-                        g.event.region.contains(|name| value(name, 0, 0.0))
-                    }
-                    None => {
-                        missed |= 1 << k;
-                        false
-                    }
+            EventRule::AtPositionOfInterest => match first_crossing(&path.x_m, g.event.poi_x_m) {
+                Some((i, f)) => g.event.region.contains(|name| value(name, i, f)),
+                None => {
+                    missed |= 1 << k;
+                    false
                 }
-            }
+            },
             EventRule::AnywhereInZone => (0..path.x_m.len()).any(|i| {
                 (g.x_range_m[0]..=g.x_range_m[1]).contains(&path.x_m[i])
                     && g.event.region.contains(|name| value(name, i, 0.0))

@@ -470,31 +470,9 @@ impl ProbabilityTree {
             .sum()
     }
 
-    /// Atoms P(exactly A) = Σ_{S ⊇ A} (−1)^{|S∖A|} P(∩S) for every subset A.
+    /// Atoms P(exactly A) of the tree's conditionals (see [`chain_rule_atoms`]).
     pub fn total_probability_check(&self) -> TotalProbabilityCheck {
-        let m = self.events.len();
-        let full = 1usize << m;
-        let inter: Vec<f64> = (0..full).map(|s| self.intersection(&bits(s, m))).collect();
-        let atoms: Vec<f64> = (0..full)
-            .map(|a| {
-                (0..full)
-                    .filter(|s| s & a == a)
-                    .map(|s| {
-                        let sign = if (s & !a).count_ones() % 2 == 0 {
-                            1.0
-                        } else {
-                            -1.0
-                        };
-                        sign * inter[s]
-                    })
-                    .sum()
-            })
-            .collect();
-        TotalProbabilityCheck {
-            atom_sum: atoms.iter().sum(),
-            min_atom: atoms.iter().copied().fold(f64::INFINITY, f64::min),
-            negative_mass: atoms.iter().filter(|a| **a < 0.0).sum(),
-        }
+        chain_rule_atoms(self.events.len(), |k, given| self.conditional(k, given))
     }
 
     /// Every conditional in the order of Tables 8-1/8-2: by number of
@@ -512,13 +490,8 @@ impl ProbabilityTree {
                     .rev()
                     .map(|&g| self.events[g].name.clone())
                     .collect();
-                let label = if names.is_empty() {
-                    format!("P({})", self.events[k].name)
-                } else {
-                    format!("P({} | {})", self.events[k].name, names.join(" ∩ "))
-                };
                 rows.push(TableRow {
-                    label,
+                    label: probability_label(&self.events[k].name, &names),
                     event: self.events[k].name.clone(),
                     given: names,
                     probability: self.conditional(k, &given),
@@ -526,6 +499,54 @@ impl ProbabilityTree {
             }
         }
         rows
+    }
+}
+
+/// The label of P(event | ∩ given) as Tables 8-1/8-2 print it, `given` latest
+/// first: `P(NF3 | NF2 ∩ NF1)`.
+pub fn probability_label(event: &str, given: &[String]) -> String {
+    if given.is_empty() {
+        format!("P({event})")
+    } else {
+        format!("P({event} | {})", given.join(" ∩ "))
+    }
+}
+
+/// The law of total probability for m events given by their conditionals
+/// P(E_k | ∩ given) (given increasing, all before k; None counts as 0, as a
+/// conditional below the conditioning threshold does): P(∩S) by the chain rule
+/// along the path order, then every atom P(exactly A) = Σ_{S ⊇ A} (−1)^{|S∖A|}
+/// P(∩S). Negative atoms expose conditionals that no joint distribution has.
+pub fn chain_rule_atoms(
+    m: usize,
+    conditional: impl Fn(usize, &[usize]) -> Option<f64>,
+) -> TotalProbabilityCheck {
+    let full = 1usize << m;
+    let intersection = |set: &[usize]| -> f64 {
+        (0..set.len())
+            .map(|i| conditional(set[i], &set[..i]).unwrap_or(0.0))
+            .product()
+    };
+    let inter: Vec<f64> = (0..full).map(|s| intersection(&bits(s, m))).collect();
+    let atoms: Vec<f64> = (0..full)
+        .map(|a| {
+            (0..full)
+                .filter(|s| s & a == a)
+                .map(|s| {
+                    let sign = if (s & !a).count_ones() % 2 == 0 {
+                        1.0
+                    } else {
+                        -1.0
+                    };
+                    sign * inter[s]
+                })
+                .sum()
+        })
+        .collect();
+    TotalProbabilityCheck {
+        atom_sum: atoms.iter().sum(),
+        min_atom: atoms.iter().copied().fold(f64::INFINITY, f64::min),
+        negative_mass: atoms.iter().filter(|a| **a < 0.0).sum(),
     }
 }
 

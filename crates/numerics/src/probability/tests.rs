@@ -394,3 +394,70 @@ fn monte_carlo_is_reproducible_and_intervals_cover() {
     let e = wilson_interval(30, 1000, 1.96);
     assert!(e.lower < 0.03 && e.upper > 0.03 && e.lower > 0.02 && e.upper < 0.045);
 }
+
+/// Events with closed-form germ sets: E0 = {ξ > 1}, E1 = {|ξ| < 0.5},
+/// E2 = {|ξ| > √2} ∪ {|ξ − 0.8| < 0.003} (narrow, but wider than the scan).
+fn synthetic_mask(xi: f64) -> u32 {
+    u32::from(xi > 1.0)
+        | u32::from(xi.abs() < 0.5) << 1
+        | u32::from(xi.abs() > 2f64.sqrt() || (xi - 0.8).abs() < 0.003) << 2
+}
+
+fn synthetic_events() -> Vec<String> {
+    ["E0", "E1", "E2"].map(String::from).to_vec()
+}
+
+#[test]
+fn germ_space_atoms_match_closed_forms_and_a_brute_force_grid() {
+    let g = germ_space_probabilities(
+        &synthetic_events(),
+        &GermSpaceOptions::default(),
+        synthetic_mask,
+    )
+    .unwrap();
+    let check = g.total_probability_check();
+    assert!(
+        (check.atom_sum - 1.0).abs() < 1e-14 && check.min_atom >= 0.0,
+        "{check:?}"
+    );
+    let phi = std_normal_cdf;
+    let tail = phi(-2f64.sqrt());
+    assert!((g.intersection(&[0]) - phi(-1.0)).abs() < 1e-10);
+    assert!((g.intersection(&[1]) - (phi(0.5) - phi(-0.5))).abs() < 1e-10);
+    assert!((g.intersection(&[2]) - (2.0 * tail + phi(0.803) - phi(0.797))).abs() < 1e-10);
+    assert!((g.conditional(2, &[0]).unwrap() - tail / phi(-1.0)).abs() < 1e-9);
+    assert_eq!(g.conditional(1, &[0]), Some(0.0), "E1 and E0 are disjoint");
+    assert_eq!(g.conditional(0, &[0, 1]), None, "E0 ∩ E1 is empty");
+    // Brute force: the mask on a 2·10⁶-point midpoint grid of the density.
+    let (n, half) = (2_000_000, 9.0);
+    let h = 2.0 * half / f64::from(n);
+    let mut atoms = [0.0f64; 8];
+    for i in 0..n {
+        let xi = -half + (f64::from(i) + 0.5) * h;
+        atoms[synthetic_mask(xi) as usize] += std_normal_pdf(xi) * h;
+    }
+    for (mask, (a, b)) in g.atoms.iter().zip(atoms).enumerate() {
+        // Each of the 8 boundaries costs the grid at most h·φ(0) < 0.4 h.
+        assert!((a - b).abs() < 3.2 * h, "atom {mask}: {a} vs grid {b}");
+    }
+}
+#[test]
+fn germ_space_success_is_a_sum_of_atoms_and_options_are_checked() {
+    let g = germ_space_probabilities(
+        &synthetic_events(),
+        &GermSpaceOptions::default(),
+        synthetic_mask,
+    )
+    .unwrap();
+    let criterion = SuccessCriterion {
+        required: vec!["E2".into()],
+        forbidden: vec!["E0".into(), "E9".into()],
+    };
+    let direct = g.atoms[4] + g.atoms[6];
+    assert!((g.success_probability(&criterion) - direct).abs() < 1e-15);
+    let bad = GermSpaceOptions {
+        scan_points: 1,
+        ..GermSpaceOptions::default()
+    };
+    assert!(germ_space_probabilities(&synthetic_events(), &bad, synthetic_mask).is_err());
+}

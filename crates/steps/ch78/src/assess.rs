@@ -9,12 +9,15 @@ use crate::path_evaluation::{
 };
 use crate::path_monte_carlo::{self as monte_carlo, MonteCarloIds};
 use mavpc_engine::{ModelId, TableId};
-use mavpc_numerics::probability::ZoneKind;
+use mavpc_numerics::probability::{
+    chain_rule_atoms, probability_label, TotalProbabilityCheck, ZoneKind,
+};
 use mavpc_published::PublishedEntry;
 use mavpc_report::assess::{axis_notes, short, Assessment};
 use mavpc_report::comparison::Tolerance;
 use mavpc_report::context::{Comparison, Context};
 use serde::de::DeserializeOwned;
+use std::collections::BTreeMap;
 
 /// Why the mission probabilities can only be compared qualitatively.
 const RECONSTRUCTED_MISSIONS: &str = "The dissertation gives the mission geometry, the heading command and the \
@@ -132,11 +135,70 @@ fn probability_table(ctx: &Context, ids: &EvaluationIds, mc: &MonteCarloIds) -> 
             id,
             ids.probabilities,
             &[("probability", "probability")],
-            &[("value", "value")],
+            &[("value", "algorithm_7_2")],
             Tolerance::default(),
         ))
         .deviation(RECONSTRUCTED_MISSIONS)
         .note(monte_carlo_note(ctx, mc))
+        .note(printed_coherence_note(ctx.published(id)))
+}
+
+/// The law of total probability over the printed conditionals: P(∩S) by
+/// the chain rule from the printed values, then every atom by
+/// inclusion–exclusion (the printed 0.0000 count as 0).
+fn printed_atoms(entry: &PublishedEntry) -> Option<TotalProbabilityCheck> {
+    let (label, value) = (
+        entry.column("probability").ok()?,
+        entry.column("value").ok()?,
+    );
+    let printed: BTreeMap<&str, f64> = entry
+        .rows
+        .iter()
+        .filter_map(|r| {
+            Some((
+                r.get(label)?.as_deref()?,
+                r.get(value)?.as_deref()?.parse().ok()?,
+            ))
+        })
+        .collect();
+    let events: Vec<String> = printed
+        .keys()
+        .filter_map(|l| l.strip_prefix("P(")?.strip_suffix(')'))
+        .filter(|e| !e.contains('|') && !e.contains("success"))
+        .map(String::from)
+        .collect();
+    let mut ordered: Vec<(usize, String)> = events
+        .into_iter()
+        .filter_map(|e| {
+            let row = entry.rows.iter().position(|r| {
+                r.get(label).and_then(|c| c.as_deref()) == Some(probability_label(&e, &[]).as_str())
+            })?;
+            Some((row, e))
+        })
+        .collect();
+    ordered.sort();
+    let events: Vec<String> = ordered.into_iter().map(|(_, e)| e).collect();
+    Some(chain_rule_atoms(events.len(), |k, given| {
+        let names: Vec<String> = given.iter().rev().map(|&g| events[g].clone()).collect();
+        printed
+            .get(probability_label(&events[k], &names).as_str())
+            .copied()
+    }))
+}
+
+/// What the law of total probability says about the printed table.
+fn printed_coherence_note(entry: Option<&PublishedEntry>) -> String {
+    match entry.and_then(printed_atoms) {
+        Some(c) if c.min_atom < -1e-12 => format!(
+            "Finding on the printed table (Algorithm 7.2 as published): its conditionals are not a probability assignment. The chain rule and inclusion–exclusion over all printed values give atoms P(exactly these events) summing to {:.4} with smallest atom {:.4} (negative mass {:.4}); no joint distribution of the events has these conditionals.",
+            c.atom_sum, c.min_atom, c.negative_mass
+        ),
+        Some(c) => format!(
+            "The printed conditionals are coherent: smallest atom {:.2e}.",
+            c.min_atom
+        ),
+        None => "The printed table has no probability/value columns.".into(),
+    }
 }
 
 /// Section 8.1: the distribution of I and the size of the expanded system.
@@ -439,6 +501,26 @@ errata:
         assert_eq!(c[1].erratum.as_deref(), Some("E8.5"));
         // The printed digit error itself is not accepted.
         assert!(!comparisons(-0.1181)[1].within);
+    }
+
+    /// Table 8-2 as printed: P(S3) = 0.3551, P(S4) = 0.9999 and P(S4 | S3) = 0
+    /// alone give P(neither) = 1 − 0.3551 − 0.9999 < 0; over all printed values
+    /// the smallest atom is −0.2521.
+    #[test]
+    fn printed_table_8_2_is_not_a_probability_assignment() {
+        let text = std::fs::read_to_string(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../../data/published/roberts2012_ch8.yaml"),
+        )
+        .unwrap();
+        let doc = PublishedDocument::from_yaml_str(&text).unwrap();
+        let entry = |id: &str| doc.entries.iter().find(|e| e.id == id).unwrap().clone();
+        let c = printed_atoms(&entry("table_8_2")).unwrap();
+        assert!((c.atom_sum - 1.0).abs() < 1e-12, "{c:?}");
+        assert!((c.min_atom + 0.2521).abs() < 1e-4, "{c:?}");
+        let c = printed_atoms(&entry("table_8_1")).unwrap();
+        assert!((c.min_atom + 0.0030).abs() < 1e-4, "{c:?}");
+        assert!(printed_coherence_note(Some(&entry("table_8_2"))).contains("-0.2521"));
     }
 
     #[test]

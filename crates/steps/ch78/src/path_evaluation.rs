@@ -6,6 +6,9 @@
 //! examples: the `example` parameter fixes the artifact ids (Figs 7-7…7-12;
 //! Figs 8-2…8-8 and Table 8-1; Figs 8-9…8-13 and Table 8-2).
 
+use super::germ_space::{
+    germ_space_tree, GermOrderRow, GermSpaceTree, OrderSearch, TableProbabilities,
+};
 use super::lqr::Controller;
 pub use super::path_figures::PathFigure;
 use super::path_figures::{Drawing, FigureContext};
@@ -45,6 +48,8 @@ pub struct EvaluationIds {
     pub probabilities: TableId<ProbabilityRow>,
     /// The screening of every zone.
     pub screening: TableId<ScreeningRow>,
+    /// The order convergence check of the germ-space method (PC vehicles only).
+    pub germ_orders: Option<TableId<GermOrderRow>>,
     /// The figures, in the dissertation's order, with its captions.
     pub figures: &'static [PathFigure],
 }
@@ -72,6 +77,7 @@ pub const FIG_8_13: FigureId = FigureId::new("fig_8_13");
 pub const CHAPTER7_DEMO: EvaluationIds = EvaluationIds {
     probabilities: TableId::new("ch7_demo_probabilities"),
     screening: TableId::new("ch7_demo_screening"),
+    germ_orders: None,
     figures: &[
         PathFigure::new(FIG_7_7, "Time PDF", Drawing::CrossingTime { zone: "NF1" }),
         PathFigure::new(
@@ -112,6 +118,7 @@ pub const CHAPTER7_DEMO: EvaluationIds = EvaluationIds {
 pub const COLLISION: EvaluationIds = EvaluationIds {
     probabilities: TableId::new("table_8_1"),
     screening: TableId::new("ch8_collision_screening"),
+    germ_orders: Some(TableId::new("ch8_collision_germ_orders")),
     figures: &[
         PathFigure::new(
             FIG_8_2,
@@ -161,6 +168,7 @@ pub const COLLISION: EvaluationIds = EvaluationIds {
 pub const SENSING: EvaluationIds = EvaluationIds {
     probabilities: TableId::new("table_8_2"),
     screening: TableId::new("ch8_sensing_screening"),
+    germ_orders: Some(TableId::new("ch8_sensing_germ_orders")),
     figures: &[
         PathFigure::new(
             FIG_8_9,
@@ -206,28 +214,24 @@ pub fn ids(example: Example) -> &'static EvaluationIds {
     }
 }
 
-/// One probability of Tables 8-1/8-2 (empty where the conditioning event was
-/// not re-simulated).
+/// One probability of Tables 8-1/8-2 by Algorithm 7.2 (as published) and by
+/// the germ-space method (empty where the conditioning event was not
+/// re-simulated, or has probability 0).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ProbabilityRow {
     /// e.g. `P(NF3 | NF2 ∩ NF1)`, `P(success)`.
     pub probability: String,
-    pub value: Option<f64>,
+    pub algorithm_7_2: Option<f64>,
+    /// The same probability of the PC surrogate, exactly (germ intervals).
+    pub germ_space: Option<f64>,
 }
 
 impl ProbabilityRow {
-    fn new(probability: &str, value: Option<f64>) -> Self {
-        Self {
-            probability: probability.into(),
-            value,
-        }
-    }
-
-    /// The value of `probability` among `rows`.
+    /// The Algorithm 7.2 value of `probability` among `rows`.
     pub fn find(rows: &[Self], probability: &str) -> Option<f64> {
         rows.iter()
             .find(|r| r.probability == probability)
-            .and_then(|r| r.value)
+            .and_then(|r| r.algorithm_7_2)
     }
 }
 
@@ -279,6 +283,12 @@ mavpc_engine::step_params! {
         /// Width of a pdf drawn over the map at its POI, as a fraction of the
         /// x-axis width at the density's maximum (display only).
         overlay_width_fraction: f64 = 0.08, unit "1";
+        /// Highest PC order tried by the germ-space method's convergence check
+        /// (it starts at the vehicle model's order).
+        germ_max_order: usize = 10, unit "1";
+        /// The germ-space order is accepted when no probability of the table
+        /// changes by more than this from the order below.
+        germ_order_tolerance: f64 = 1e-4, unit "1";
     }
 }
 
@@ -301,14 +311,16 @@ pub struct PathEvaluationArtifact {
     pub total_probability: TotalProbabilityCheck,
     /// Conditioning events not re-simulated (below the threshold) and their probability.
     pub unexpanded: Vec<(Vec<String>, f64)>,
+    /// The same tree by the germ-space method (PC vehicles only).
+    pub germ_space: Option<GermSpaceTree>,
 }
 
 impl Step for PathEvaluation {
     type Params = PathEvaluationParams;
     const KIND: &'static str = "path_evaluation";
-    const VERSION: u32 = 1;
+    const VERSION: u32 = 2;
     const SUMMARY: &'static str =
-        "Algorithms 7.1/7.2 on one mission: POIs, conditional-probability tree, mission success (Ch. 7–8)";
+        "Algorithms 7.1/7.2 and the germ-space method on one mission: POIs, conditional-probability tree, mission success (Ch. 7–8)";
 
     fn inputs() -> Vec<InputSpec> {
         vec![
@@ -335,6 +347,10 @@ impl Step for PathEvaluation {
             ids.screening
                 .output("screening of every zone: envelope conflict, POI, probability at the POI"),
         ];
+        out.extend(
+            ids.germ_orders
+                .map(|t| t.output("the germ-space method's order convergence check")),
+        );
         out.extend(ids.figures.iter().map(|f| f.id.output(f.caption)));
         out
     }
@@ -345,14 +361,33 @@ impl Step for PathEvaluation {
         let controller: Option<Controller> = inputs.optional_value("controller")?;
         let (flight, mut notes) = build_flight(
             &mission,
-            file,
+            &file.path,
             controller.as_ref(),
             p.reconstruction == Reconstruction::PowerNormal,
+            None,
         )?;
         let evaluation = evaluate_mission(flight.as_ref(), &mission, p.reconstruction)
             .with_context(|| format!("{}: Algorithm 7.2", file.path))?;
         notes.push(method_note(&evaluation, p.reconstruction));
-        let artifact = artifact(p, &mission, &evaluation, notes.clone());
+        let rows = evaluation.tree.table_rows();
+        let germ = germ_space_tree(
+            &mission,
+            &file.path,
+            controller.as_ref(),
+            &evaluation.tree.events,
+            &TableProbabilities {
+                rows: &rows,
+                success: &mission.success.mission,
+                partial: mission.success.partial.as_ref(),
+            },
+            OrderSearch {
+                max_order: p.germ_max_order,
+                tolerance: p.germ_order_tolerance,
+                min_conditioning: mission.algorithm.min_conditioning_probability.value,
+            },
+        )
+        .with_context(|| format!("{}: germ-space method", file.path))?;
+        let artifact = artifact(p, &mission, &evaluation, notes.clone(), germ);
 
         let ids = ids(p.example);
         let mut out = Outputs::new();
@@ -364,6 +399,9 @@ impl Step for PathEvaluation {
             ids.screening,
             screening_table(p.example, &mission, &evaluation, &notes),
         );
+        if let (Some(id), Some(germ)) = (ids.germ_orders, &artifact.germ_space) {
+            out.table(id, germ_order_table(id, germ, &notes));
+        }
         let figures = FigureContext {
             mission: &mission,
             evaluation: &evaluation,
@@ -383,13 +421,14 @@ impl Step for PathEvaluation {
 /// The vehicle of `mission` and the provenance notes of its model and geometry.
 pub(super) fn build_flight(
     mission: &Mission,
-    file: &InputFile,
+    mission_path: &str,
     controller: Option<&Controller>,
     higher_moments: bool,
+    order: Option<usize>,
 ) -> anyhow::Result<(Box<dyn MissionFlight>, Vec<String>)> {
     let geometry = format!(
         "Mission geometry from {}: reconstructed from the dissertation's figure axes and text (see the file), so probabilities compare with the published ones only qualitatively.",
-        file.path
+        mission_path
     );
     match &mission.vehicle {
         Vehicle::ConstantVelocity {
@@ -397,7 +436,7 @@ pub(super) fn build_flight(
             initial_state,
         } => {
             let flight = PointMassFlight::new(speed_m_s.value, initial_state, mission.time_grid())
-                .with_context(|| format!("{}: the constant-velocity vehicle", file.path))?;
+                .with_context(|| format!("{}: the constant-velocity vehicle", mission_path))?;
             let note = format!(
                 "Vehicle: the constant-velocity point mass of Section 7.3 at {} m/s with Gaussian (u, v), propagated exactly (no aerodynamic model, no tunnel data).",
                 speed_m_s.value
@@ -408,29 +447,30 @@ pub(super) fn build_flight(
             let controller = controller.ok_or_else(|| {
                 anyhow::anyhow!(
                     "{}: a closed-loop GenMAV mission needs the `controller` input (lqr.controller)",
-                    file.path
+                    mission_path
                 )
             })?;
             let v = &controller.vehicle;
             let closed_loop =
                 parametric_tracking_loop(&v.model.model, &controller.gains, &v.reference_flight)?;
+            let order = order.unwrap_or(v.pc_order);
             let heading = mission
                 .heading_signal()
-                .ok_or_else(|| anyhow::anyhow!("{}: no heading command", file.path))?;
+                .ok_or_else(|| anyhow::anyhow!("{}: no heading command", mission_path))?;
             let flight = PcClosedLoopFlight::new(
                 closed_loop,
                 v.turbulence_mean_pct,
                 v.turbulence_sd_pct,
-                v.pc_order,
+                order,
                 heading,
                 mission.time_grid(),
                 &vehicle.initial_conditions,
                 higher_moments,
             )
-            .with_context(|| format!("{}: the PC closed loop", file.path))?;
+            .with_context(|| format!("{}: the PC closed loop", mission_path))?;
             let note = format!(
                 "Vehicle: {} under the Eq 8-9 tracker with the Eq 3-56 kinematics, expanded in He_0…He_{} of I ~ N({}, {}²) % (Eq 8-10). {}",
-                v.model.equation, v.pc_order, v.turbulence_mean_pct, v.turbulence_sd_pct, v.model.data_note
+                v.model.equation, order, v.turbulence_mean_pct, v.turbulence_sd_pct, v.model.data_note
             );
             Ok((Box::new(flight), vec![note, geometry]))
         }
@@ -469,6 +509,7 @@ fn artifact(
     mission: &Mission,
     evaluation: &MissionEvaluation,
     notes: Vec<String>,
+    germ_space: Option<GermSpaceTree>,
 ) -> PathEvaluationArtifact {
     let tree = &evaluation.tree;
     let names = |set: &[usize]| -> Vec<String> {
@@ -494,6 +535,7 @@ fn artifact(
             .iter()
             .map(|(set, p)| (names(set), *p))
             .collect(),
+        germ_space,
     }
 }
 
@@ -513,19 +555,36 @@ fn probability_table(
             "Probabilities calculated for sensing example of path evaluation algorithm"
         }
     };
-    let mut rows: Vec<ProbabilityRow> = a
+    let mut algorithm: Vec<(String, Option<f64>)> = a
         .rows
         .iter()
-        .map(|row| ProbabilityRow::new(&row.label, row.probability))
+        .map(|row| (row.label.clone(), row.probability))
         .collect();
-    rows.push(ProbabilityRow::new("P(success)", Some(a.success)));
+    algorithm.push(("P(success)".into(), Some(a.success)));
     if let Some(partial) = a.partial_success {
-        rows.push(ProbabilityRow::new("P(partial success)", Some(partial)));
+        algorithm.push(("P(partial success)".into(), Some(partial)));
     }
+    let germ = |label: &str| {
+        a.germ_space.as_ref().and_then(|g| {
+            g.values
+                .iter()
+                .find(|v| v.label == label)
+                .and_then(|v| v.value)
+        })
+    };
+    let rows: Vec<ProbabilityRow> = algorithm
+        .into_iter()
+        .map(|(label, value)| ProbabilityRow {
+            germ_space: germ(&label),
+            probability: label,
+            algorithm_7_2: value,
+        })
+        .collect();
     let mut t = ids(example)
         .probabilities
         .table(caption, &rows)
-        .with_precision("value", Precision::Decimals(4))
+        .with_precision("algorithm_7_2", Precision::Decimals(4))
+        .with_precision("germ_space", Precision::Decimals(4))
         .note(format!(
             "Success: {} (inclusion–exclusion over the tree, Eq 7-15/7-16/8-11; chain rule for Eq 8-12).",
             criterion(&mission.success.mission)
@@ -536,13 +595,53 @@ fn probability_table(
             criterion(partial)
         ));
     }
-    t = t.note(format!(
-        "Law of total probability over the 2^{} event combinations: atoms sum to {:.12}, smallest atom {:.3e} (negative mass {:.3e}).",
+    t = coherence_notes(a).into_iter().fold(t, |t, n| t.note(n));
+    notes.iter().fold(t, |t, n| t.note(n.as_str()))
+}
+
+/// The law of total probability over each method's tree.
+fn coherence_notes(a: &PathEvaluationArtifact) -> Vec<String> {
+    let mut notes = Vec::new();
+    let check = &a.total_probability;
+    notes.push(format!(
+        "algorithm_7_2 (the dissertation's method): the law of total probability over the 2^{} event combinations gives atoms summing to {:.12}, smallest atom {:.3e} (negative mass {:.3e}){}.",
         a.events.len(),
-        a.total_probability.atom_sum,
-        a.total_probability.min_atom,
-        a.total_probability.negative_mass
+        check.atom_sum,
+        check.min_atom,
+        check.negative_mass,
+        if check.min_atom < -1e-12 {
+            ": no joint distribution has these conditionals, because each re-simulation from matched moments (Eq 7-20) forgets the conditioned pdf beyond its moments"
+        } else {
+            ""
+        }
     ));
+    if let Some(g) = &a.germ_space {
+        let c = g.probabilities.total_probability_check();
+        notes.push(format!(
+            "germ_space: every event is a set of germ values ξ of the order-{} PC surrogate (order chosen by the convergence check, {}), and every probability is the Gaussian measure of a union of {} ξ-intervals found by bisection; atoms sum to {:.12}, smallest atom {:.3e}: coherent by construction. Conditionals are empty where the conditioning set is empty.",
+            g.order,
+            if g.converged { "converged" } else { "NOT converged at the highest order tried" },
+            g.probabilities.intervals.len(),
+            c.atom_sum,
+            c.min_atom
+        ));
+    }
+    notes
+}
+
+/// The germ-space order convergence check.
+fn germ_order_table(id: TableId<GermOrderRow>, g: &GermSpaceTree, notes: &[String]) -> Table {
+    let t = id
+        .table(
+            format!(
+                "Order convergence of the germ-space method: the largest change of any probability of the table from the order below; accepted at ≤ {}",
+                g.tolerance
+            ),
+            &g.orders,
+        )
+        .with_precision("largest_change", Precision::Significant(3))
+        .with_precision("success", Precision::Decimals(4))
+        .note("The initial state keeps the mission's coefficients (orders beyond them are 0), so every order represents the same random model; the Monte Carlo of path_monte_carlo samples that model exactly. Conditionals whose conditioning probability is below the mission's min_conditioning_probability at either order are not part of the check.");
     notes.iter().fold(t, |t, n| t.note(n.as_str()))
 }
 
