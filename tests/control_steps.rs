@@ -237,20 +237,28 @@ fn chapter_8_section_runs_and_reproduces_the_gains() {
     // holds probabilities.
     for ids in [CHAPTER7_DEMO, COLLISION, SENSING] {
         let t = project.csv(ids.probabilities);
-        assert_eq!(t[0], ["probability", "value"]);
+        assert_eq!(t[0], ["probability", "algorithm_7_2", "germ_space"]);
         for row in &t[1..] {
-            if let Ok(p) = row[1].parse::<f64>() {
-                let id = ids.probabilities.id();
-                assert!((-1e-9..=1.0 + 1e-9).contains(&p), "{id} {}: {p}", row[0]);
+            for cell in &row[1..] {
+                if let Ok(p) = cell.parse::<f64>() {
+                    let id = ids.probabilities.id();
+                    assert!((-1e-9..=1.0 + 1e-9).contains(&p), "{id} {}: {p}", row[0]);
+                }
             }
         }
     }
     let t = project.csv(SENSING.probabilities);
-    let get = |l: &str| lookup(&t, l, "value").unwrap_or(0.0);
-    let partial = get("P(S4 | S2 ∩ S1)") * get("P(S2 | S1)") * get("P(S1)");
-    assert!((get("P(partial success)") - partial).abs() < 1e-12);
+    // Eq 8-13 by both methods.
+    for (method, tolerance) in [("algorithm_7_2", 1e-12), ("germ_space", 1e-12)] {
+        let get = |l: &str| lookup(&t, l, method).unwrap_or(0.0);
+        let partial = get("P(S4 | S2 ∩ S1)") * get("P(S2 | S1)") * get("P(S1)");
+        assert!(
+            (get("P(partial success)") - partial).abs() < tolerance,
+            "{method}"
+        );
+    }
     let t = project.csv(CHAPTER7_DEMO.probabilities);
-    let get = |l: &str| lookup(&t, l, "value").unwrap_or(0.0);
+    let get = |l: &str| lookup(&t, l, "algorithm_7_2").unwrap_or(0.0);
     // Eq 7-16.
     let eq_7_16 =
         get("P(RFP)") - get("P(RFP | NF1)") * get("P(NF1)") - get("P(RFP | NF2)") * get("P(NF2)")

@@ -192,8 +192,9 @@ fn germ_space_tree_is_coherent_and_matches_the_germ_grid_and_monte_carlo() {
                 continue;
             }
             let p = g.conditional(index(&row.event), &given).unwrap();
+            // (Wilson bounds of 0 or 1 carry round-off.)
             assert!(
-                p >= e.lower && p <= e.upper,
+                p >= e.lower - 1e-12 && p <= e.upper + 1e-12,
                 "{name}: {} germ space {p} vs {e:?}",
                 row.label
             );

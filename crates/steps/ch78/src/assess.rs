@@ -7,7 +7,7 @@ use crate::lqr::{DesignCheckRow, CLOSED_LOOP_EIGENVALUES, EQ_8_9, LQR_DESIGN};
 use crate::path_evaluation::{
     self as evaluation, kind_name, EvaluationIds, ProbabilityRow, YesNo, FIG_8_11,
 };
-use crate::path_monte_carlo::{self as monte_carlo, MonteCarloIds};
+use crate::path_monte_carlo::{self as monte_carlo, MonteCarloIds, MonteCarloRow};
 use mavpc_engine::{ModelId, TableId};
 use mavpc_numerics::probability::{
     chain_rule_atoms, probability_label, TotalProbabilityCheck, ZoneKind,
@@ -421,14 +421,22 @@ fn monte_carlo_note(ctx: &Context, mc: &MonteCarloIds) -> String {
     let Some(rows) = our_rows(ctx, &mc.table) else {
         return format!("{table} is missing.");
     };
-    let decided: Vec<bool> = rows
-        .iter()
-        .filter_map(|r| r.algorithm_within_interval.map(|w| w == YesNo::Yes))
-        .collect();
+    let count = |pick: fn(&MonteCarloRow) -> Option<YesNo>| {
+        let decided: Vec<YesNo> = rows.iter().filter_map(pick).collect();
+        let inside = decided.iter().filter(|w| **w == YesNo::Yes).count();
+        format!("{inside} of {}", decided.len())
+    };
+    let decomposition = mc.decomposition.map_or(String::new(), |(table, figure)| {
+        format!(
+            " {} splits each difference into PC truncation, first-level reconstruction, crossing-time treatment and re-simulation; {} draws the surrogate's pdf at each first-level POI beside the Gaussian Algorithm 7.2 reconstructs there.",
+            table.id(),
+            figure.id()
+        )
+    });
     format!(
-        "Monte Carlo of the same model ({table}, the dissertation has none): Algorithm 7.2 lies inside the Monte Carlo confidence interval for {} of {} decided probabilities; the PC-surrogate column shows how much of the difference is the two-moment Gaussian reconstruction rather than the PC model.",
-        decided.iter().filter(|b| **b).count(),
-        decided.len()
+        "Monte Carlo of the same model ({table}, the dissertation has none): Algorithm 7.2 lies inside the Monte Carlo confidence interval for {} probabilities with conditioning paths, the germ-space method (exact for the PC surrogate, coherent by construction) for {}.{decomposition}",
+        count(|r| r.algorithm_within_interval),
+        count(|r| r.germ_space_within_interval),
     )
 }
 
