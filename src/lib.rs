@@ -35,5 +35,6 @@ pub fn bench_cases() -> Vec<BenchCase> {
         mavpc_steps_pc::BENCH_PC_VS_MONTE_CARLO,
         mavpc_steps_case1967::program_bench_case(),
         mavpc_steps_case1967::kernel_bench_case(),
+        mavpc_steps_ch78::germ_space::BENCH,
     ]
 }
