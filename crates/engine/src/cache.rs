@@ -33,8 +33,9 @@ use std::sync::Mutex;
 const LOCK_GRACE: std::time::Duration = std::time::Duration::from_secs(2);
 
 /// Part of every cache key; bump when artifact serialization, table or figure
-/// rendering changes for all steps at once.
-pub const ENGINE_KEY_VERSION: u32 = 4;
+/// rendering changes for all steps at once (5: figures drawn as SVG and
+/// rasterized, with their data published beside them).
+pub const ENGINE_KEY_VERSION: u32 = 5;
 
 /// Hex BLAKE3 hash of `bytes`.
 pub fn hash_bytes(bytes: &[u8]) -> String {

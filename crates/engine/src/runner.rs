@@ -184,9 +184,14 @@ impl<'p> Engine<'p> {
     /// files all verify — stored into the cache when `store` is set.
     fn fresh_record(&self, cache: Option<&Cache>, key: &str, store: bool) -> Option<StepRecord> {
         if let Some(record) = cache.and_then(|c| valid_record(c, key).ok()) {
-            return Some(self.relocate(record));
+            if self.holds_every_output(&record) {
+                return Some(self.relocate(record));
+            }
         }
         let record = self.committed.get(key)?;
+        if !self.holds_every_output(record) {
+            return None;
+        }
         let objects = rehydrate::objects(&self.pipeline.root, record).ok()?;
         if store {
             let cache = cache?;
@@ -196,6 +201,28 @@ impl<'p> Engine<'p> {
             cache.put_record(record).ok()?;
         }
         Some(self.relocate(record.clone()))
+    }
+
+    /// Whether `record` holds every artifact its step declares, each with all
+    /// of its published files: a record made before a step gained an output
+    /// (or a publication kind gained a file) is not fresh, whatever its key.
+    fn holds_every_output(&self, record: &StepRecord) -> bool {
+        let Some(step) = self
+            .pipeline
+            .index_of(&record.material.step)
+            .map(|i| &self.pipeline.steps[i])
+        else {
+            return false;
+        };
+        step.outputs.iter().all(|spec| {
+            record.artifacts.get(&spec.name).is_some_and(|a| {
+                a.files.len()
+                    == self
+                        .layout
+                        .paths(&spec.publish, &step.name, &spec.name)
+                        .len()
+            })
+        })
     }
 
     /// `record` with its files at this pipeline's published paths: the cache is

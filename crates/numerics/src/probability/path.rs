@@ -32,6 +32,17 @@ pub enum ZoneKind {
     SensingTarget,
 }
 
+impl ZoneKind {
+    /// The zone's name in the dissertation's words (table rows, legends).
+    pub fn name(self) -> &'static str {
+        match self {
+            ZoneKind::NoFly => "no-fly zone",
+            ZoneKind::FinalPosition => "final position",
+            ZoneKind::SensingTarget => "sensing target",
+        }
+    }
+}
+
 /// A zone of interest (Section 7.2) in the earth frame.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

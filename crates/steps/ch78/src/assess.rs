@@ -6,9 +6,7 @@ use crate::lateral_model::{EQ_8_2, LATERAL_MODES, VEHICLE};
 use crate::lqr::{
     DesignCheckRow, DesignModel, CLOSED_LOOP_EIGENVALUES, CONTROLLER, EQ_8_9, LQR_DESIGN,
 };
-use crate::path_evaluation::{
-    self as evaluation, kind_name, EvaluationIds, ProbabilityRow, YesNo, FIG_8_11,
-};
+use crate::path_evaluation::{self as evaluation, EvaluationIds, ProbabilityRow, YesNo, FIG_8_11};
 use crate::path_monte_carlo::{self as monte_carlo, MonteCarloIds, MonteCarloRow};
 use crate::printed_control::gains_from_printed_model;
 use mavpc_engine::{ModelId, TableId};
@@ -282,7 +280,7 @@ fn prose_8_model(ctx: &Context, id: &str) -> Assessment {
 fn prose_8_collision(ctx: &Context, id: &str) -> Assessment {
     let screening = evaluation::COLLISION.screening;
     let rows = our_rows(ctx, &screening);
-    let no_fly = kind_name(ZoneKind::NoFly);
+    let no_fly = ZoneKind::NoFly.name();
     let count = |kept: YesNo| {
         rows.as_ref().map(|rows| {
             rows.iter()

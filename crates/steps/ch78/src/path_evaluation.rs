@@ -24,7 +24,6 @@ use mavpc_engine::{
 use mavpc_numerics::control::parametric_tracking_loop;
 use mavpc_numerics::probability::{
     PathEvent, Reconstruction, ScreenedZone, SuccessCriterion, TableRow, TotalProbabilityCheck,
-    ZoneKind,
 };
 use mavpc_render::tables::{Precision, Table};
 use serde::{Deserialize, Serialize};
@@ -668,7 +667,7 @@ fn screening_table(
         .zip(&evaluation.screened)
         .map(|(zone, s)| ScreeningRow {
             zone: s.name.clone(),
-            kind: kind_name(zone.kind).into(),
+            kind: zone.kind.name().into(),
             envelope_conflict: s.envelope_conflict.into(),
             poi_x_m: s.poi_x_m,
             probability_at_poi: s.probability_at_poi,
@@ -685,12 +684,4 @@ fn screening_table(
         .with_precision("poi_x_m", Precision::Decimals(1))
         .with_precision("probability_at_poi", Precision::Significant(4));
     notes.iter().fold(t, |t, n| t.note(n.as_str()))
-}
-
-pub(super) fn kind_name(kind: ZoneKind) -> &'static str {
-    match kind {
-        ZoneKind::NoFly => "no-fly zone",
-        ZoneKind::FinalPosition => "final position",
-        ZoneKind::SensingTarget => "sensing target",
-    }
 }

@@ -12,8 +12,6 @@ use mavpc_numerics::probability::{
 };
 use mavpc_render::figures::{Figure, Legend, Panel, Series, SeriesKind};
 
-use super::path_evaluation::kind_name;
-
 /// One figure of an example: its id, the dissertation's caption and what it shows.
 pub struct PathFigure {
     pub id: FigureId,
@@ -341,7 +339,7 @@ impl FigureContext<'_> {
                     String::new()
                 } else {
                     labelled.push(z.kind);
-                    kind_name(z.kind).to_owned()
+                    z.kind.name().to_owned()
                 };
                 let color = ZONE_COLORS
                     .iter()
