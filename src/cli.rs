@@ -351,14 +351,7 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
             artifacts,
         } => {
             let pipeline = Pipeline::load(&pipeline, registry)?;
-            print!(
-                "{}",
-                match (dot, mermaid) {
-                    (true, _) => dag_dot(&pipeline),
-                    (_, true) => dag_mermaid(&pipeline),
-                    _ => dag_tree(&pipeline, artifacts),
-                }
-            );
+            print!("{}", dag(&pipeline, dot, mermaid, artifacts));
             Ok(ExitCode::SUCCESS)
         }
         Command::Diff { a, b, json, root } => {
@@ -378,10 +371,8 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
             repeat,
             only,
         } => {
-            print!(
-                "{}",
-                crate::bench::run(&pipeline, registry, repeat, only.as_deref())?
-            );
+            let report = crate::bench::run(&pipeline, registry, repeat, only.as_deref())?;
+            print!("{report}");
             Ok(ExitCode::SUCCESS)
         }
         Command::ReconstructData {
@@ -399,6 +390,16 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
             clean(&pipeline, keep_cache)?;
             Ok(ExitCode::SUCCESS)
         }
+    }
+}
+
+/// `mavpc dag`: the tree (with `--artifacts` each step's outputs), Graphviz
+/// (`--dot`) or Mermaid (`--mermaid`).
+fn dag(pipeline: &Pipeline, dot: bool, mermaid: bool, artifacts: bool) -> String {
+    match (dot, mermaid) {
+        (true, _) => dag_dot(pipeline),
+        (_, true) => dag_mermaid(pipeline),
+        _ => dag_tree(pipeline, artifacts),
     }
 }
 

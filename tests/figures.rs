@@ -71,14 +71,21 @@ fn every_published_figure_has_its_description_and_data() {
             (p.extension()? == "png").then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
         })
         .collect();
-    assert!(figures.len() > 50, "only {} figures published", figures.len());
+    assert!(
+        figures.len() > 50,
+        "only {} figures published",
+        figures.len()
+    );
     for id in figures {
         for ext in ["json", "csv"] {
             let p = repo().join(format!("results/figures/{id}.{ext}"));
             assert!(p.is_file(), "{id}: {} is missing", p.display());
         }
         let readme = std::fs::read_to_string(repo().join("paper_figures/README.md")).unwrap();
-        assert!(readme.contains(&format!("`{id}`")), "{id} is not on the contact sheet");
+        assert!(
+            readme.contains(&format!("`{id}`")),
+            "{id} is not on the contact sheet"
+        );
     }
 }
 
@@ -110,5 +117,9 @@ fn every_published_figure_passes_the_checker() {
         exempt.len(),
         exempt.join(" ")
     );
-    assert!(failing.is_empty(), "figures with defects: {}", failing.join(" "));
+    assert!(
+        failing.is_empty(),
+        "figures with defects: {}",
+        failing.join(" ")
+    );
 }
