@@ -312,9 +312,11 @@ pub fn markup_problems(text_: &str) -> Vec<String> {
     }
     for token in text_.split_whitespace() {
         let t = token.trim_matches(|c: char| ",.;:()[]".contains(c));
-        // A file path (`data/tunnel/dynamic_reef_sweep.csv`) is a reference, not an id.
+        // A file path (`data/tunnel/dynamic_reef_sweep.csv`) is a reference, not an id;
+        // ids are ASCII, so a token with Greek letters or brackets such as
+        // `c_k²⟨φ_k²⟩` or `He_0…He_5` is subscript markup of a formula.
         let path = t.contains('/');
-        if !path && (t.matches('_').count() >= 2 || snake_case(t)) {
+        if !path && ((t.is_ascii() && t.matches('_').count() >= 2) || snake_case(t)) {
             found.push(format!("internal id `{t}`"));
         } else if key_value(t) {
             found.push(format!("variant string `{t}`"));
@@ -412,6 +414,9 @@ mod tests {
         assert_eq!(raw, 4, "{findings:#?}");
         assert!(findings.iter().any(|f| f.rule == Rule::AxisWithoutUnit));
         assert!(markup_problems("x_POI (m), σ̂_u, 10^{-4}, ζ (–)").is_empty());
+        // Formula subscripts are not ids; an ASCII run id still is.
+        assert!(markup_problems("Σ_k c_k²⟨φ_k²⟩ over He_0…He_5").is_empty());
+        assert_eq!(markup_problems("run a2_l500_nu1.00").len(), 1);
         let long = "word ".repeat(200);
         let fig = Figure::single(long, line_panel()).declare(1, &[1]);
         assert!(rules(&fig).contains(&Rule::TextDoesNotFit));

@@ -793,7 +793,7 @@ mod tests {
         );
         assert_eq!(svg, render_svg(&fig).unwrap());
         // Subscripts are their own text runs; log ticks read 10⁻².
-        assert!(svg.contains(">POI\n") && svg.contains("10⁻²"), "{svg}");
+        assert!(svg.contains("\nPOI\n") && svg.contains("10⁻²"), "{svg}");
     }
 
     #[test]
@@ -822,10 +822,11 @@ mod tests {
             ]
         );
         let runs = dash_runs(&[(0.0, 0.0), (20.0, 0.0), (20.0, 20.0)], Dash::DashDot);
-        // 10 on, 4 off, 2 on, 4 off, then 10 on across the corner at 20.
+        // 10 on, 4 off, 2 on, 4 off, then 10 on from the corner at 20 (the
+        // dash starts on the corner, so it has no horizontal part).
         assert_eq!(runs[0], vec![(0.0, 0.0), (10.0, 0.0)]);
         assert_eq!(runs[1], vec![(14.0, 0.0), (16.0, 0.0)]);
-        assert_eq!(runs[2], vec![(20.0, 0.0), (20.0, 0.0), (20.0, 10.0)]);
+        assert_eq!(runs[2], vec![(20.0, 0.0), (20.0, 10.0)]);
         let tri = clip_polygon(&[(-5.0, 5.0), (5.0, -5.0), (5.0, 5.0)], &r);
         assert!(tri.iter().all(|p| r.contains(*p)) && tri.len() >= 3);
     }

@@ -296,7 +296,7 @@ const ROLL_RATE_RUN: (u8, f64, f64) = (2, 500.0, 2.0);
 impl Step for Case1967Runs {
     type Params = Case1967RunsParams;
     const KIND: &'static str = "case1967_runs";
-    const VERSION: u32 = 3;
+    const VERSION: u32 = 4;
     const SUMMARY: &'static str =
         "Case (1967) program of runs as a replicated Monte Carlo: η with intervals, claims S1–S9, Figs 4–14";
 
@@ -776,7 +776,7 @@ fn eta_panel(s: &EtaSeries, range: [f64; 2]) -> Panel {
             s.uncoupled_rms_unit
         ),
         "ν = (k1)_SP/(k1)_DR",
-        format!("η_{v}"),
+        format!("η_{v} (–)"),
     )
     .y_range(range[0], range[1])
     .legend(Legend::UpperLeft)
@@ -877,8 +877,8 @@ fn figures(
     p: &Case1967RunsParams,
 ) -> anyhow::Result<()> {
     let base_note = format!(
-        "Simulated, rebuilt Case (1967) data: {} pairs × {} s per case, seed {}; {}",
-        primary.replicates, data.program.run_length_s.value, p.seed, primary.variants_label
+        "Simulated, rebuilt Case (1967) data: {} pairs × {} s per case, seed {}; model variants as listed in REPORT.md and the manifest",
+        primary.replicates, data.program.run_length_s.value, p.seed
     );
     let footnote = format!("{base_note}; η: {}.", serde_name(&p.measure));
     eta_figures(out, data, primary, p, &footnote)?;
@@ -966,7 +966,7 @@ fn figure_13(data: &CaseData, primary: &ProgramResult) -> anyhow::Result<Figure>
 fn figure_14(primary: &ProgramResult, measure: Measure) -> Figure {
     let mut panel = Panel::new(
         "Aircraft 2, L = 500 ft, ν = 2.0",
-        "correlation coefficient ρ",
+        "correlation coefficient ρ (–)",
         "η(ρ)/η(0)",
     )
     .legend(Legend::UpperLeft)
@@ -1014,8 +1014,8 @@ fn history_figures(
         .variants
         .time_unit_s(data.aircraft(typical.aircraft)?);
     let history_note = format!(
-        "Simulated from the rebuilt Case (1967) data: replicate {}, seed {}; {}.",
-        p.history_replicate, p.seed, primary.variants_label
+        "Simulated from the rebuilt Case (1967) data: replicate {}, seed {}; model variants as listed in REPORT.md and the manifest.",
+        p.history_replicate, p.seed
     );
     out.figure(
         FIG_4,

@@ -146,7 +146,7 @@ pub fn crossing_panel(
         .collect();
     Panel::new(
         format!("{name} at x_POI = {poi_x_m:.0} m"),
-        "Y position at the first crossing of x_POI (m)",
+        "y at the first x_POI crossing (m)",
         "Probability density (1/m)",
     )
     .x_range(lo, hi)

@@ -122,7 +122,7 @@ pub struct MonteCarloRow {
 impl Step for PathMonteCarlo {
     type Params = PathMonteCarloParams;
     const KIND: &'static str = "path_monte_carlo";
-    const VERSION: u32 = 3;
+    const VERSION: u32 = 4;
     const SUMMARY: &'static str =
         "Monte Carlo check of Algorithm 7.2: every probability of a mission with confidence intervals";
 

@@ -166,7 +166,7 @@ pub const EXPANSION: ValueId<PcExpansion> = ValueId::new("expansion");
 pub const FIG_6_13: FigureId = FigureId::new("fig_6_13");
 /// Fig 6-13's twin from the as-published expansion (its own file: the two
 /// expansions disagree, and one figure shows one result).
-pub const FIG_6_13_AS_PUBLISHED: FigureId = FigureId::new("fig_6_13_as_published");
+pub const FIG_6_13_AS_PUBLISHED: FigureId = FigureId::new("ch6_fig_6_13_as_published");
 
 /// The settings that define the expansions, from the parameters.
 fn settings(p: &PcExpandParams) -> ExpansionSettings {

@@ -234,7 +234,7 @@ pub struct EnvelopeRow {
 impl Step for PcSimulate {
     type Params = PcSimulateParams;
     const KIND: &'static str = "pc_simulate";
-    const VERSION: u32 = 2;
+    const VERSION: u32 = 3;
     const SUMMARY: &'static str =
         "PC simulations (Sec 5.4.2, 6.5.4-6.5.7): modal responses, Eq 6-41 example, σ = 2 %, Figs 5-1…5-6, 6-14…6-21";
 
@@ -445,9 +445,13 @@ fn mean_figure(
     note: &str,
 ) -> anyhow::Result<Figure> {
     let horizon = responses.horizon();
-    let mut panel = Panel::new(format!("Mode {mode}"), "Time (s)", "")
-        .x_range(0.0, horizon)
-        .legend(Legend::LowerRight);
+    let mut panel = Panel::new(
+        format!("Mode {mode}"),
+        "Time (s)",
+        "Mean (each state in its unit, see legend)",
+    )
+    .x_range(0.0, horizon)
+    .legend(Legend::LowerRight);
     for (i, c) in channels.iter().enumerate() {
         let (t, m) = responses.window(mode, i, horizon)?;
         let mean: Vec<f64> = m.iter().map(|s| s.mean).collect();
