@@ -186,28 +186,10 @@ impl Drop for Project {
 /// text cells are kept whole).
 fn read_csv(text: &str) -> Vec<BTreeMap<String, String>> {
     let mut lines = text.lines();
-    let header: Vec<String> = split_csv(lines.next().unwrap());
+    let header: Vec<String> = common::split_csv(lines.next().unwrap());
     lines
-        .map(|l| header.iter().cloned().zip(split_csv(l)).collect())
+        .map(|l| header.iter().cloned().zip(common::split_csv(l)).collect())
         .collect()
-}
-
-fn split_csv(line: &str) -> Vec<String> {
-    let (mut cells, mut cell, mut quoted) = (Vec::new(), String::new(), false);
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match c {
-            '"' if quoted && chars.peek() == Some(&'"') => {
-                cell.push('"');
-                chars.next();
-            }
-            '"' => quoted = !quoted,
-            ',' if !quoted => cells.push(std::mem::take(&mut cell)),
-            _ => cell.push(c),
-        }
-    }
-    cells.push(cell);
-    cells
 }
 
 /// The published CSV of table `id`, relative to the project.

@@ -229,6 +229,18 @@ impl Project {
         Self { dir }
     }
 
+    /// The cache object behind a published file, found through the manifest.
+    fn cache_object(&self, published: &str) -> PathBuf {
+        let manifest: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(self.dir.join("results/manifest.json")).unwrap())
+                .unwrap();
+        let hash = manifest["artifacts"][published]["hash"].as_str().unwrap();
+        self.dir
+            .join("results/.cache/objects")
+            .join(&hash[..2])
+            .join(hash)
+    }
+
     fn pipeline(&self) -> Pipeline {
         Pipeline::load(&self.dir.join("pipeline.yaml"), &registry()).unwrap()
     }
@@ -417,18 +429,7 @@ fn deleted_published_files_are_restored_and_corrupted_objects_rebuilt() {
     assert_same_files(&project.published(), &reference, "restored outputs");
 
     // A corrupted cache object makes its step rerun and rebuild it.
-    let manifest: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(project.dir.join("results/manifest.json")).unwrap())
-            .unwrap();
-    let hash = manifest["artifacts"]["results/tables/table_b.csv"]["hash"]
-        .as_str()
-        .unwrap()
-        .to_owned();
-    let object = project
-        .dir
-        .join("results/.cache/objects")
-        .join(&hash[..2])
-        .join(&hash);
+    let object = project.cache_object("results/tables/table_b.csv");
     let mut bytes = std::fs::read(&object).unwrap();
     bytes[0] ^= 0x20;
     std::fs::write(&object, &bytes).unwrap();
@@ -878,18 +879,7 @@ fn an_object_corrupted_in_place_with_its_size_and_mtime_kept_is_caught() {
     project.run();
     project.run(); // the second run trusts fingerprints recorded by the first
     let reference = project.published();
-    let manifest: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(project.dir.join("results/manifest.json")).unwrap())
-            .unwrap();
-    let hash = manifest["artifacts"]["results/tables/table_b.csv"]["hash"]
-        .as_str()
-        .unwrap()
-        .to_owned();
-    let object = project
-        .dir
-        .join("results/.cache/objects")
-        .join(&hash[..2])
-        .join(&hash);
+    let object = project.cache_object("results/tables/table_b.csv");
     // The object and its published copy, each flipped in one byte with the
     // size and modification time put back.
     for path in [object, project.dir.join("results/tables/table_b.csv")] {

@@ -25,25 +25,7 @@ struct ShippedReports {
 
 /// The rows of a CSV written by the render crate (quoted cells may hold commas).
 fn csv_rows(text: &str) -> Vec<Vec<String>> {
-    text.lines()
-        .map(|line| {
-            let (mut cells, mut cell, mut quoted) = (Vec::new(), String::new(), false);
-            let mut chars = line.chars().peekable();
-            while let Some(c) = chars.next() {
-                match c {
-                    '"' if quoted && chars.peek() == Some(&'"') => {
-                        cell.push('"');
-                        chars.next();
-                    }
-                    '"' => quoted = !quoted,
-                    ',' if !quoted => cells.push(std::mem::take(&mut cell)),
-                    _ => cell.push(c),
-                }
-            }
-            cells.push(cell);
-            cells
-        })
-        .collect()
+    text.lines().map(common::split_csv).collect()
 }
 
 fn shipped_reports() -> &'static ShippedReports {

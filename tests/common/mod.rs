@@ -59,3 +59,23 @@ pub fn published_files(root: &Path, skip: &[&str]) -> std::collections::BTreeMap
     }
     out
 }
+
+/// One CSV line written by the render crate, split into cells (quoted cells
+/// may hold commas and doubled quotes).
+pub fn split_csv(line: &str) -> Vec<String> {
+    let (mut cells, mut cell, mut quoted) = (Vec::new(), String::new(), false);
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                cell.push('"');
+                chars.next();
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => cells.push(std::mem::take(&mut cell)),
+            _ => cell.push(c),
+        }
+    }
+    cells.push(cell);
+    cells
+}
