@@ -217,7 +217,7 @@ fn panel_layout(panel: &Panel, area: Rect) -> PanelLayout {
         }
     }
     let (x, y) = axis_maps(panel, &plot);
-    let colorbar = (colorbar_w > 0.0).then(|| Rect {
+    let colorbar = (colorbar_w > 0.0).then_some(Rect {
         x0: plot.x1 + 10.0,
         y0: plot.y0,
         x1: plot.x1 + 24.0,
@@ -385,12 +385,10 @@ pub fn clip_segment(a: (f64, f64), b: (f64, f64), r: &Rect) -> Option<((f64, f64
             }
         }
     }
-    (t0 <= t1).then(|| {
-        (
-            (a.0 + t0 * dx, a.1 + t0 * dy),
-            (a.0 + t1 * dx, a.1 + t1 * dy),
-        )
-    })
+    (t0 <= t1).then_some((
+        (a.0 + t0 * dx, a.1 + t0 * dy),
+        (a.0 + t1 * dx, a.1 + t1 * dy),
+    ))
 }
 
 fn point_in_polygon(p: (f64, f64), poly: &[(f64, f64)]) -> bool {

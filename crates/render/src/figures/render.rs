@@ -497,6 +497,9 @@ fn dash_runs(pts: &[(f64, f64)], dash: Dash) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
+/// Whether a point lies on the inner side of one edge of a rectangle.
+type InsideEdge = fn((f64, f64), &Rect) -> bool;
+
 /// Sutherland–Hodgman: the part of polygon `poly` inside `r`.
 fn clip_polygon(poly: &[(f64, f64)], r: &Rect) -> Vec<(f64, f64)> {
     let mut out: Vec<(f64, f64)> = poly
@@ -504,7 +507,7 @@ fn clip_polygon(poly: &[(f64, f64)], r: &Rect) -> Vec<(f64, f64)> {
         .copied()
         .filter(|p| p.0.is_finite() && p.1.is_finite())
         .collect();
-    let edges: [(fn((f64, f64), &Rect) -> bool, usize, f64); 4] = [
+    let edges: [(InsideEdge, usize, f64); 4] = [
         (|p, r| p.0 >= r.x0, 0, r.x0),
         (|p, r| p.0 <= r.x1, 0, r.x1),
         (|p, r| p.1 >= r.y0, 1, r.y0),
