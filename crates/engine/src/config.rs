@@ -389,7 +389,7 @@ struct Referents<'a> {
 /// The pipeline file's YAML, with at least one step.
 fn read_raw_pipeline(at: &Locator) -> Result<RawPipeline, ConfigError> {
     let raw: RawPipeline = mavpc_yaml::from_str(at.text).map_err(|e| {
-        duplicate_step(at.text, at.file, &e.message).unwrap_or(ConfigError {
+        duplicate_step(at.text, at.file, &e).unwrap_or(ConfigError {
             file: at.file.to_owned(),
             line: e.line,
             column: e.column,
@@ -778,23 +778,19 @@ fn normalize(p: &str) -> String {
     p.replace('\\', "/").trim_start_matches("./").to_owned()
 }
 
-/// A duplicate step name, located at its second definition.
-fn duplicate_step(text: &str, file: &str, message: &str) -> Option<ConfigError> {
-    let rest = message.strip_prefix("steps: duplicate key `")?;
-    let name = &rest[..rest.find('`')?];
-    let lines = mavpc_yaml::locate_all(text, &["steps", name]);
+/// A duplicate step name (the parser rejects a repeated key and places it at
+/// its second definition), with the line of its first definition.
+fn duplicate_step(text: &str, file: &str, e: &mavpc_yaml::YamlError) -> Option<ConfigError> {
+    let name = e.duplicate_key.as_deref()?;
+    let first = mavpc_yaml::locate_exact(text, &["steps", name]).filter(|&l| Some(l) != e.line)?;
     Some(ConfigError {
         file: file.to_owned(),
-        line: lines.get(1).copied(),
+        line: e.line,
         column: None,
         key: format!("steps.{name}"),
         kind: ConfigErrorKind::DuplicateStep,
         message: format!(
-            "duplicate step name `{name}`{}; every step needs its own name",
-            lines
-                .first()
-                .map(|l| format!(" (first defined on line {l})"))
-                .unwrap_or_default()
+            "duplicate step name `{name}` (first defined on line {first}); every step needs its own name"
         ),
     })
 }

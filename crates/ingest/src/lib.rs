@@ -12,6 +12,7 @@
 //! against the schema's units) are all accepted.
 
 use polars::prelude::*;
+use polars_io::prelude::*;
 use std::collections::BTreeMap;
 use std::fmt;
 use std::io::Cursor;

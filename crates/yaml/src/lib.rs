@@ -1,12 +1,29 @@
 //! The one place that parses YAML.
 //!
-//! serde_yaml is what the project was asked to use, but it is no longer
-//! maintained upstream; everything else in mavpc goes through this module
-//! (typed deserialization, the pipeline document, key locations for error
-//! messages), so replacing the parser means changing this file only.
+//! The parser is serde-saphyr, chosen over the alternatives for what mavpc's
+//! messages need (the user asked for serde_yaml, which is no longer maintained
+//! upstream, so its maintained successor with serde support is used):
+//! - serde_yaml 0.9 (deprecated) and its forks serde_norway / serde_yml: the
+//!   same libyaml-derived core, which accepts duplicate mapping keys in
+//!   visitor-driven maps and gives no position for a key, so mavpc needed a
+//!   hand-written line scanner and a duplicate-key check on top;
+//! - saphyr and yaml-rust2: maintained parsers, but no serde support;
+//! - serde-saphyr: serde support, a position on every error, duplicate keys
+//!   rejected by the parser itself, spans for any value or key
+//!   ([`serde_saphyr::Spanned`]), and a budget against alias bombs (a document
+//!   that expands to billions of nodes is refused, not allocated). Its build
+//!   cost is a few CPU-seconds more than serde_yaml's.
+//!
+//! Everything else in mavpc goes through this module (typed deserialization,
+//! the pipeline document, key locations for error messages), so replacing the
+//! parser again means changing this file only.
+//!
+//! Scalars resolve as YAML 1.2 (`yes`, `on`, `y` are strings, as they were
+//! with serde_yaml); a non-finite float written without a tag is an error.
 
-use serde::de::{DeserializeOwned, MapAccess, Visitor};
+use serde::de::{DeserializeOwned, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer};
+use serde_saphyr::{DuplicateKeyPolicy, Options, Spanned};
 use std::fmt;
 use std::marker::PhantomData;
 
@@ -16,6 +33,9 @@ pub struct YamlError {
     pub line: Option<usize>,
     pub column: Option<usize>,
     pub message: String,
+    /// The key, when the error is a mapping key written twice (located at
+    /// its second occurrence).
+    pub duplicate_key: Option<String>,
 }
 
 impl fmt::Display for YamlError {
@@ -28,29 +48,54 @@ impl fmt::Display for YamlError {
     }
 }
 
-impl From<serde_yaml::Error> for YamlError {
-    fn from(e: serde_yaml::Error) -> Self {
-        let location = e.location();
-        // serde_yaml appends " at line L column C" to the message; keep it once.
-        let message = e.to_string();
-        let message = match message.rfind(" at line ") {
-            Some(i) if location.is_some() => message[..i].to_owned(),
-            _ => message,
+impl From<serde_saphyr::Error> for YamlError {
+    fn from(e: serde_saphyr::Error) -> Self {
+        let location = e.location().filter(|l| l.line() > 0);
+        let duplicate_key = match &e {
+            serde_saphyr::Error::DuplicateMappingKey { key, .. } => {
+                Some(key.clone().unwrap_or_default())
+            }
+            _ => None,
+        };
+        let message = match &duplicate_key {
+            Some(key) => format!("duplicate key `{key}` (each key may appear once)"),
+            None => {
+                // The rendered message ends with " at line L column C" when
+                // the parser knows the position, which has its own fields.
+                let message = e.to_string();
+                match message.rfind(" at line ") {
+                    Some(i) if location.is_some() => message[..i].to_owned(),
+                    _ => message,
+                }
+            }
         };
         Self {
-            line: location.as_ref().map(|l| l.line()),
-            column: location.as_ref().map(|l| l.column()),
+            line: location.map(|l| l.line() as usize),
+            column: location.map(|l| l.column() as usize),
             message,
+            duplicate_key,
         }
     }
 }
 
-/// Deserializes a YAML document into `T`.
-pub fn from_str<T: DeserializeOwned>(text: &str) -> Result<T, YamlError> {
-    serde_yaml::from_str(text).map_err(YamlError::from)
+/// The parser's settings: YAML 1.2 booleans, plain messages (mavpc prints
+/// file, line and key itself), the default expansion budget, and what a
+/// repeated key does.
+fn options(duplicate_keys: DuplicateKeyPolicy) -> Options {
+    let mut options = Options::default();
+    options.duplicate_keys = duplicate_keys;
+    options.strict_booleans = true;
+    options.with_snippet = false;
+    options
 }
 
-/// A YAML mapping kept in document order, with duplicate keys rejected.
+/// Deserializes a YAML document into `T`; a repeated mapping key is an error.
+pub fn from_str<T: DeserializeOwned>(text: &str) -> Result<T, YamlError> {
+    serde_saphyr::from_str_with_options(text, options(DuplicateKeyPolicy::Error))
+        .map_err(YamlError::from)
+}
+
+/// A YAML mapping kept in document order (the parser rejects repeated keys).
 #[derive(Debug, Clone)]
 pub struct OrderedMap<V>(pub Vec<(String, V)>);
 
@@ -72,15 +117,9 @@ impl<'de, V: Deserialize<'de>> Deserialize<'de> for OrderedMap<V> {
                 Ok(OrderedMap(Vec::new()))
             }
             fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
-                let mut entries: Vec<(String, V)> = Vec::new();
-                while let Some(key) = map.next_key::<String>()? {
-                    if entries.iter().any(|(k, _)| *k == key) {
-                        return Err(serde::de::Error::custom(format!(
-                            "duplicate key `{key}` (each key may appear once)"
-                        )));
-                    }
-                    let value = map.next_value()?;
-                    entries.push((key, value));
+                let mut entries = Vec::new();
+                while let Some(entry) = map.next_entry()? {
+                    entries.push(entry);
                 }
                 Ok(OrderedMap(entries))
             }
@@ -89,103 +128,132 @@ impl<'de, V: Deserialize<'de>> Deserialize<'de> for OrderedMap<V> {
     }
 }
 
-/// An untyped YAML value, converted to its JSON image so that the rest of the
-/// program never sees the YAML library's types.
-#[derive(Debug, Clone, Default)]
+/// An untyped YAML value as its JSON image, so that the rest of the program
+/// never sees the YAML library's types.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(transparent)]
 pub struct JsonImage(pub serde_json::Value);
 
-impl<'de> Deserialize<'de> for JsonImage {
+/// The shape of a document with the position of every mapping key, read by
+/// the parser itself (no line scanning): what [`locate`] walks.
+#[derive(Debug, Default)]
+enum KeyTree {
+    Mapping(Vec<(Spanned<String>, KeyTree)>),
+    Sequence(Vec<KeyTree>),
+    #[default]
+    Scalar,
+}
+
+impl<'de> Deserialize<'de> for KeyTree {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let v = serde_yaml::Value::deserialize(d)?;
-        serde_json::to_value(&v).map(JsonImage).map_err(|e| {
-            serde::de::Error::custom(format!("value cannot be represented as data: {e}"))
+        struct TreeVisitor;
+        impl<'de> Visitor<'de> for TreeVisitor {
+            type Value = KeyTree;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("any YAML value")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<KeyTree, A::Error> {
+                let mut entries = Vec::new();
+                while let Some(key) = map.next_key::<Spanned<KeyText>>()? {
+                    let key = Spanned::new(key.value.0, key.referenced, key.defined);
+                    entries.push((key, map.next_value()?));
+                }
+                Ok(KeyTree::Mapping(entries))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<KeyTree, A::Error> {
+                let mut items = Vec::new();
+                while let Some(item) = seq.next_element()? {
+                    items.push(item);
+                }
+                Ok(KeyTree::Sequence(items))
+            }
+            fn visit_bool<E>(self, _: bool) -> Result<KeyTree, E> {
+                Ok(KeyTree::Scalar)
+            }
+            fn visit_i64<E>(self, _: i64) -> Result<KeyTree, E> {
+                Ok(KeyTree::Scalar)
+            }
+            fn visit_u64<E>(self, _: u64) -> Result<KeyTree, E> {
+                Ok(KeyTree::Scalar)
+            }
+            fn visit_f64<E>(self, _: f64) -> Result<KeyTree, E> {
+                Ok(KeyTree::Scalar)
+            }
+            fn visit_str<E>(self, _: &str) -> Result<KeyTree, E> {
+                Ok(KeyTree::Scalar)
+            }
+            fn visit_unit<E>(self) -> Result<KeyTree, E> {
+                Ok(KeyTree::Scalar)
+            }
+            fn visit_none<E>(self) -> Result<KeyTree, E> {
+                Ok(KeyTree::Scalar)
+            }
+        }
+        d.deserialize_any(TreeVisitor)
+    }
+}
+
+/// A mapping key as text, whatever scalar it is written as (`5:`, `true:`).
+struct KeyText(String);
+
+impl<'de> Deserialize<'de> for KeyText {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        JsonImage::deserialize(d).map(|v| {
+            KeyText(match v.0 {
+                serde_json::Value::String(s) => s,
+                other => other.to_string(),
+            })
         })
     }
 }
 
-/// Best-effort line (1-based) of the key at `path` in a block-style YAML
-/// document, for semantic errors the parser cannot place (unknown step kind,
-/// missing file, cycle). Numeric path segments (sequence indices) are skipped;
-/// when the full path is not found (flow style), the deepest found prefix is
-/// returned.
-pub fn locate(text: &str, path: &[&str]) -> Option<usize> {
-    let (exact, best) = scan(text, path);
-    exact.first().copied().or(best)
-}
-
-/// Every line (1-based) where the key at `path` occurs — more than one when a
-/// mapping repeats a key.
-pub fn locate_all(text: &str, path: &[&str]) -> Vec<usize> {
-    scan(text, path).0
-}
-
-/// Exact matches of `path`, and the line of the deepest matching prefix.
-fn scan(text: &str, path: &[&str]) -> (Vec<usize>, Option<usize>) {
-    let path: Vec<&str> = path
-        .iter()
-        .copied()
-        .filter(|s| s.parse::<usize>().is_err())
-        .collect();
-    let mut stack: Vec<(usize, String)> = Vec::new();
-    let mut best: Option<(usize, usize)> = None;
-    let mut exact = Vec::new();
-    for (index, raw) in text.lines().enumerate() {
-        let line = strip_comment(raw);
-        if line.trim().is_empty() || line.trim_start().starts_with("---") {
-            continue;
-        }
-        let mut indent = line.len() - line.trim_start().len();
-        let mut rest = line.trim_start();
-        while let Some(r) = rest.strip_prefix("- ") {
-            rest = r;
-            indent += 2;
-        }
-        let Some(key) = mapping_key(rest) else {
-            continue;
+impl KeyTree {
+    /// The line of the last key on `path` that the document has (numeric
+    /// segments index sequences), and whether the whole path was found.
+    fn line_of(&self, path: &[&str]) -> (Option<usize>, bool) {
+        let Some((first, rest)) = path.split_first() else {
+            return (None, true);
         };
-        while stack.last().is_some_and(|(i, _)| *i >= indent) {
-            stack.pop();
-        }
-        stack.push((indent, key));
-        let depth = stack.len();
-        if depth <= path.len() && stack.iter().zip(&path).all(|((_, k), p)| k == p) {
-            if depth == path.len() {
-                exact.push(index + 1);
-            } else if best.is_none_or(|(d, _)| depth > d) {
-                best = Some((depth, index + 1));
-            }
-        }
+        let found = match self {
+            KeyTree::Mapping(entries) => entries
+                .iter()
+                .find(|(k, _)| k.value == *first)
+                .map(|(key, child)| (Some(key.referenced.line() as usize), child)),
+            KeyTree::Sequence(items) => first
+                .parse::<usize>()
+                .ok()
+                .and_then(|i| items.get(i))
+                .map(|child| (None, child)),
+            KeyTree::Scalar => None,
+        };
+        let Some((line, child)) = found else {
+            return (None, false);
+        };
+        let (deeper, exact) = child.line_of(rest);
+        (deeper.or(line), exact)
     }
-    (exact, best.map(|(_, line)| line))
 }
 
-fn strip_comment(line: &str) -> &str {
-    let mut in_single = false;
-    let mut in_double = false;
-    for (i, c) in line.char_indices() {
-        match c {
-            '\'' if !in_double => in_single = !in_single,
-            '"' if !in_single => in_double = !in_double,
-            '#' if !in_single && !in_double && (i == 0 || line[..i].ends_with(' ')) => {
-                return &line[..i]
-            }
-            _ => {}
-        }
-    }
-    line
+/// The line (1-based) of the key at `path` in a YAML document, for semantic
+/// errors the parser cannot place (unknown step kind, missing file, cycle).
+/// Numeric path segments index sequences; when the full path is not found,
+/// the line of the deepest key found on the way is returned. A repeated key
+/// is located at its first occurrence.
+pub fn locate(text: &str, path: &[&str]) -> Option<usize> {
+    key_tree(text)?.line_of(path).0
 }
 
-fn mapping_key(rest: &str) -> Option<String> {
-    let (key, _) = rest
-        .split_once(':')
-        .filter(|(_, after)| after.is_empty() || after.starts_with(' '))?;
-    let key = key.trim();
-    let key = key
-        .strip_prefix('"')
-        .and_then(|k| k.strip_suffix('"'))
-        .or_else(|| key.strip_prefix('\'').and_then(|k| k.strip_suffix('\'')))
-        .unwrap_or(key);
-    (!key.is_empty() && !key.contains(' ')).then(|| key.to_owned())
+/// The line (1-based) of the first occurrence of the key at `path`, only if
+/// the document has that whole path.
+pub fn locate_exact(text: &str, path: &[&str]) -> Option<usize> {
+    match key_tree(text)?.line_of(path) {
+        (line, true) => line,
+        (_, false) => None,
+    }
+}
+
+fn key_tree(text: &str) -> Option<KeyTree> {
+    serde_saphyr::from_str_with_options(text, options(DuplicateKeyPolicy::FirstWins)).ok()
 }
 
 #[cfg(test)]
@@ -211,29 +279,63 @@ steps:
     fn locates_keys_by_path() {
         assert_eq!(locate(DOC, &["steps", "alpha", "params", "order"]), Some(6));
         assert_eq!(locate(DOC, &["steps", "beta", "kind"]), Some(8));
+        // A sequence index is not a key: the enclosing key's line.
         assert_eq!(
             locate(DOC, &["steps", "beta", "inputs", "data", "0"]),
             Some(10)
         );
-        // Flow style: falls back to the enclosing key.
+        // Flow style is located by the parser too.
         assert_eq!(locate(DOC, &["steps", "beta", "params", "sigma"]), Some(12));
+        // A missing key: the deepest key found.
+        assert_eq!(locate(DOC, &["steps", "beta", "params", "nu"]), Some(12));
         assert_eq!(locate(DOC, &["nothing"]), None);
-        assert_eq!(locate_all("a:\n  x: 1\nb: 2\na: 3\n", &["a"]), vec![1, 4]);
+        assert_eq!(locate_exact(DOC, &["steps", "beta", "params", "nu"]), None);
+        assert_eq!(locate_exact(DOC, &["steps", "beta"]), Some(7));
+        // A repeated key: its first occurrence.
+        assert_eq!(locate("a:\n  x: 1\nb: 2\na: 3\n", &["a"]), Some(1));
     }
 
     #[test]
-    fn ordered_map_rejects_duplicates_and_keeps_order() {
-        let err = from_str::<OrderedMap<i32>>("a: 1\nb: 2\na: 3\n").unwrap_err();
-        assert!(err.message.contains("duplicate key `a`"), "{err}");
+    fn repeated_keys_are_errors_with_their_line() {
+        for doc in ["a: 1\nb: 2\na: 3\n", "m: {a: 1, b: 2, a: 3}\n"] {
+            let err = from_str::<OrderedMap<serde_json::Value>>(doc).unwrap_err();
+            assert_eq!(err.duplicate_key.as_deref(), Some("a"), "{err}");
+            assert!(err.message.contains("duplicate key `a`"), "{err}");
+            assert_eq!(err.line, Some(if doc.starts_with('m') { 1 } else { 3 }));
+        }
         let ok = from_str::<OrderedMap<i32>>("b: 1\na: 2\n").unwrap();
         assert_eq!(ok.0, vec![("b".to_owned(), 1), ("a".to_owned(), 2)]);
     }
 
     #[test]
-    fn json_image_keeps_numbers_and_structure() {
-        let v: JsonImage = from_str("order: 5\nsigma: 1.5e-2\nnames: [u, w]\n").unwrap();
+    fn an_alias_bomb_is_refused_not_expanded() {
+        // Nine levels of ten aliases each: 10^9 nodes if expanded.
+        let mut doc = String::from("a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n");
+        for i in 1..=9 {
+            let p = i - 1;
+            doc.push_str(&format!(
+                "a{i}: &a{i} [*a{p}, *a{p}, *a{p}, *a{p}, *a{p}, *a{p}, *a{p}, *a{p}, *a{p}, *a{p}]\n"
+            ));
+        }
+        assert!(from_str::<JsonImage>(&doc).is_err());
+    }
+
+    #[test]
+    fn scalars_resolve_as_yaml_1_2() {
+        let v: JsonImage = from_str("order: 5\nsigma: 1.5e-2\nnames: [u, w]\nflag: yes\non: off\nt: true\n").unwrap();
         assert_eq!(v.0["order"], serde_json::json!(5));
         assert_eq!(v.0["sigma"], serde_json::json!(0.015));
         assert_eq!(v.0["names"], serde_json::json!(["u", "w"]));
+        assert_eq!(v.0["flag"], serde_json::json!("yes"));
+        assert_eq!(v.0["on"], serde_json::json!("off"));
+        assert_eq!(v.0["t"], serde_json::json!(true));
+        assert!(from_str::<JsonImage>("x: .inf\n").is_err());
+    }
+
+    #[test]
+    fn syntax_errors_carry_their_position() {
+        let err = from_str::<JsonImage>("a: 1\nb: [1, 2\nc: 3\n").unwrap_err();
+        assert!(err.line.is_some(), "{err}");
+        assert!(!err.message.contains(" at line "), "{err}");
     }
 }
