@@ -212,12 +212,13 @@ steps:
 
 struct Project {
     dir: PathBuf,
+    _scratch: tempfile::TempDir,
 }
 
 impl Project {
     fn new(tag: &str, millis: u64, marker: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("mavpc-engine-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
+        let scratch = common::scratch_dir(&format!("engine-{tag}"));
+        let dir = scratch.path().to_path_buf();
         std::fs::create_dir_all(dir.join("data")).unwrap();
         std::fs::write(dir.join("data/a.txt"), "1.5\n").unwrap();
         std::fs::write(dir.join("data/b.txt"), "4\n").unwrap();
@@ -226,7 +227,10 @@ impl Project {
             .replace("MILLIS", &millis.to_string())
             .replace("MARKER", &format!("\"{marker}\""));
         std::fs::write(dir.join("pipeline.yaml"), text).unwrap();
-        Self { dir }
+        Self {
+            dir,
+            _scratch: scratch,
+        }
     }
 
     /// The cache object behind a published file, found through the manifest.
@@ -272,12 +276,6 @@ impl Project {
 
     fn manifest_bytes(&self) -> Vec<u8> {
         std::fs::read(self.dir.join("results/manifest.json")).unwrap()
-    }
-}
-
-impl Drop for Project {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.dir);
     }
 }
 
@@ -543,8 +541,8 @@ fn a_run_killed_mid_step_recovers_bit_identically() {
     let reference = Project::new("kill-reference", 200, "");
     reference.run();
 
-    let marker = std::env::temp_dir().join(format!("mavpc-kill-marker-{}", std::process::id()));
-    let _ = std::fs::remove_file(&marker);
+    let marker_dir = common::scratch_dir("kill-marker");
+    let marker = marker_dir.path().join("marker");
     let project = Project::new("kill", 3000, marker.to_str().unwrap());
     let mut child = std::process::Command::new(std::env::current_exe().unwrap())
         .args([
@@ -692,7 +690,7 @@ fn malformed_pipelines_get_specific_located_errors() {
             "steps:\n\ta:\n    kind: scale\n",
             ConfigErrorKind::Syntax,
             Some(2),
-            "cannot start any token",
+            "tabs disallowed",
         ),
         ("steps: [1, 2]\n", ConfigErrorKind::Syntax, Some(1), "expected a mapping"),
     ];

@@ -801,6 +801,8 @@ fn explain_syntax(message: &str) -> String {
         format!("{message} (allowed top-level keys: steps, results_dir, figures_dir; step keys: kind, description, inputs, params)")
     } else if message.contains("did not match any variant of untagged enum OneOrMany") {
         "an input must be a path, a glob, an artifact reference or a list of them".into()
+    } else if let Some(key) = message.strip_suffix("expected mapping start") {
+        format!("{key}expected a mapping (`key: value` entries)")
     } else {
         message.to_owned()
     }

@@ -63,6 +63,8 @@ pub struct PublishedEntry {
 /// A printed scalar.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PublishedValue {
+    /// Empty where the scan is illegible (`null` in the transcription).
+    #[serde(deserialize_with = "illegible_as_empty")]
     pub printed: String,
     #[serde(default)]
     pub unit: Option<String>,
@@ -82,9 +84,26 @@ pub struct FigurePanel {
 /// A figure axis: label and extreme tick labels.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FigureAxis {
+    /// Empty where the scan is illegible (`null` in the transcription).
+    #[serde(deserialize_with = "illegible_as_empty")]
     pub label: String,
-    #[serde(default)]
+    /// Extreme tick labels; an illegible one (`null`) is empty.
+    #[serde(default, deserialize_with = "illegible_items_as_empty")]
     pub range: Vec<String>,
+}
+
+/// A transcribed string that the scan does not show (`null`) as the empty
+/// string: no number can be parsed from it, and nothing prints it as "null".
+fn illegible_as_empty<'de, D: serde::Deserializer<'de>>(d: D) -> Result<String, D::Error> {
+    Ok(Option::<String>::deserialize(d)?.unwrap_or_default())
+}
+
+/// [`illegible_as_empty`] for each string of a list.
+fn illegible_items_as_empty<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> Result<Vec<String>, D::Error> {
+    let items = Vec::<Option<String>>::deserialize(d)?;
+    Ok(items.into_iter().map(Option::unwrap_or_default).collect())
 }
 
 impl PublishedDocument {

@@ -90,9 +90,27 @@ fn options(duplicate_keys: DuplicateKeyPolicy) -> Options {
 }
 
 /// Deserializes a YAML document into `T`; a repeated mapping key is an error.
+/// A type error's message starts with the key path where it happened
+/// (`zones[0]: missing field `kind``), as well as carrying its line.
 pub fn from_str<T: DeserializeOwned>(text: &str) -> Result<T, YamlError> {
-    serde_saphyr::from_str_with_options(text, options(DuplicateKeyPolicy::Error))
-        .map_err(YamlError::from)
+    let mut path = String::new();
+    serde_saphyr::with_deserializer_from_str_with_options(
+        text,
+        options(DuplicateKeyPolicy::Error),
+        |de| {
+            serde_path_to_error::deserialize(de).map_err(|e| {
+                path = e.path().to_string();
+                e.into_inner()
+            })
+        },
+    )
+    .map_err(|e| {
+        let mut e = YamlError::from(e);
+        if !path.is_empty() && path != "." && e.duplicate_key.is_none() {
+            e.message = format!("{path}: {}", e.message);
+        }
+        e
+    })
 }
 
 /// A YAML mapping kept in document order (the parser rejects repeated keys).
@@ -322,7 +340,9 @@ steps:
 
     #[test]
     fn scalars_resolve_as_yaml_1_2() {
-        let v: JsonImage = from_str("order: 5\nsigma: 1.5e-2\nnames: [u, w]\nflag: yes\non: off\nt: true\n").unwrap();
+        let v: JsonImage =
+            from_str("order: 5\nsigma: 1.5e-2\nnames: [u, w]\nflag: yes\non: off\nt: true\n")
+                .unwrap();
         assert_eq!(v.0["order"], serde_json::json!(5));
         assert_eq!(v.0["sigma"], serde_json::json!(0.015));
         assert_eq!(v.0["names"], serde_json::json!(["u", "w"]));
@@ -330,6 +350,24 @@ steps:
         assert_eq!(v.0["on"], serde_json::json!("off"));
         assert_eq!(v.0["t"], serde_json::json!(true));
         assert!(from_str::<JsonImage>("x: .inf\n").is_err());
+    }
+
+    #[test]
+    fn type_errors_name_their_key_path() {
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct Zone {
+            kind: String,
+        }
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct Doc {
+            zones: Vec<Zone>,
+        }
+        let err = from_str::<Doc>("zones:\n  - kind: a\n  - name: b\n").unwrap_err();
+        assert!(err.message.starts_with("zones[1]: "), "{err}");
+        assert!(err.message.contains("missing field `kind`"), "{err}");
+        assert_eq!(err.line, Some(3), "{err}");
     }
 
     #[test]
