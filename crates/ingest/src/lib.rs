@@ -1,10 +1,11 @@
 //! Reading and validating tabular data files with polars.
 //!
-//! polars parses the CSV (with `#` comment lines for provenance headers);
-//! every cell is then checked against a [`CsvSchema`] so that an error names the
-//! file, the line, the column and what was expected, before any analysis sees
-//! the data. The result is a typed [`DataFrame`] (numbers as `f64`, text as
-//! strings) in which every run is unique.
+//! polars parses the CSV (with `#` comment lines for provenance headers) and
+//! types it from the [`CsvSchema`] (numbers as `f64`, text as strings); nulls,
+//! non-finite values, levels and repeated runs are then checked column by
+//! column, so that an error names the file, the line, the column and what was
+//! expected, before any analysis sees the data. The result is a typed
+//! [`DataFrame`] in which every run is unique.
 //!
 //! Files as spreadsheets, LabVIEW and pandas export them read as they are: a
 //! UTF-8 byte-order mark, CRLF line ends, quoted cells, columns in any order,
@@ -16,6 +17,7 @@ use polars_io::prelude::*;
 use std::collections::BTreeMap;
 use std::fmt;
 use std::io::Cursor;
+use std::sync::Arc;
 
 /// The expected type of a column.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -132,7 +134,8 @@ pub fn read_csv(file: &str, bytes: &[u8], schema: &CsvSchema) -> Result<DataFram
         FrameError::NoRows(message) => err(header_line, None, message),
     })?;
     check_required_columns(&raw, schema).map_err(|message| err(header_line, None, message))?;
-    if is_units_row(&raw, schema) {
+    let units_rows = usize::from(is_units_row(&raw, schema));
+    if units_rows == 1 {
         check_units_row(&raw, schema)
             .map_err(|(column, message)| err(Some(data_lines[0]), Some(&column), message))?;
         raw = raw.slice(1, raw.height() - 1);
@@ -145,6 +148,8 @@ pub fn read_csv(file: &str, bytes: &[u8], schema: &CsvSchema) -> Result<DataFram
             ));
         }
     }
+    let typed = read_typed_frame(bytes, schema, units_rows, raw.height())
+        .map_err(|message| err(None, None, message))?;
     let mut columns = Vec::with_capacity(schema.columns.len());
     for spec in &schema.columns {
         let cells = raw
@@ -158,7 +163,11 @@ pub fn read_csv(file: &str, bytes: &[u8], schema: &CsvSchema) -> Result<DataFram
                 )
             })?;
         let column = match spec.ty {
-            ColumnType::Number => number_column(spec, &cells),
+            ColumnType::Number => typed
+                .column(&spec.name)
+                .and_then(|c| c.f64().cloned())
+                .map_err(|e| (0, format!("cannot read the column as numbers: {e}")))
+                .and_then(|parsed| number_column(spec, &parsed, &cells)),
             ColumnType::Text => text_column(spec, &cells),
         }
         .map_err(|(row, message)| err(Some(data_lines[row]), Some(&spec.name), message))?;
@@ -209,6 +218,41 @@ fn read_text_frame(
         ));
     }
     Ok(raw)
+}
+
+/// The data rows as polars types them: number columns parsed as `f64` by
+/// polars' CSV reader (a cell it cannot parse, or an empty one, is null), text
+/// columns as strings; `units_rows` rows after the header are skipped.
+fn read_typed_frame(
+    bytes: &[u8],
+    schema: &CsvSchema,
+    units_rows: usize,
+    rows: usize,
+) -> Result<DataFrame, String> {
+    let dtypes = Schema::from_iter(schema.columns.iter().map(|c| {
+        let dtype = match c.ty {
+            ColumnType::Number => DataType::Float64,
+            ColumnType::Text => DataType::String,
+        };
+        Field::new(c.name.as_str().into(), dtype)
+    }));
+    let typed = CsvReadOptions::default()
+        .with_has_header(true)
+        .with_schema_overwrite(Some(Arc::new(dtypes)))
+        .with_infer_schema_length(Some(0))
+        .with_ignore_errors(true) // unparsable cells become null and are explained below
+        .with_skip_rows_after_header(units_rows)
+        .with_parse_options(CsvParseOptions::default().with_comment_prefix(Some("#")))
+        .into_reader_with_file_handle(Cursor::new(bytes.to_vec()))
+        .finish()
+        .map_err(|e| format!("not a readable CSV file: {e}"))?;
+    if typed.height() != rows {
+        return Err(format!(
+            "read {} typed rows but {rows} data rows",
+            typed.height()
+        ));
+    }
+    Ok(typed)
 }
 
 /// The first cell of `column` (trimmed), if any.
@@ -280,47 +324,71 @@ fn check_required_columns(raw: &DataFrame, schema: &CsvSchema) -> Result<(), Str
     ))
 }
 
-/// A number column: every cell a finite number, at one of the allowed levels if
-/// any; an error gives the data row (0-based) and the message.
-fn number_column(spec: &ColumnSpec, cells: &StringChunked) -> Result<Column, (usize, String)> {
-    let mut values = Vec::with_capacity(cells.len());
-    for (row, cell) in cells.iter().enumerate() {
-        let text = cell.map(str::trim).unwrap_or("");
-        if text.is_empty() {
-            return Err((
-                row,
-                format!("empty cell; expected a number in {}", unit_text(spec)),
-            ));
-        }
-        let x: f64 = text.parse().map_err(|_| {
-            (
-                row,
-                format!("`{text}` is not a number (expected {})", unit_text(spec)),
-            )
-        })?;
-        if !x.is_finite() {
-            return Err((
-                row,
-                format!("`{text}` is not finite; NaN and infinite values are not allowed"),
-            ));
-        }
-        if let Some(levels) = &spec.levels {
-            let ok = levels
-                .iter()
-                .any(|l| matches!(l, Level::Number(v) if (v - x).abs() <= 1e-9 * v.abs().max(1.0)));
-            if !ok {
+/// A number column as polars parsed it: every cell a finite number, at one of
+/// the allowed levels if any; an error gives the data row (0-based) and the
+/// message. A cell polars left null is explained from its text; polars' float
+/// reader skips leading blanks but not trailing ones (fixed-width exports pad
+/// with them), so a number padded on the right is read from its trimmed text.
+fn number_column(
+    spec: &ColumnSpec,
+    parsed: &Float64Chunked,
+    cells: &StringChunked,
+) -> Result<Column, (usize, String)> {
+    let text = |row: usize| cells.get(row).map(str::trim).unwrap_or("").to_owned();
+    let mut values = Vec::with_capacity(parsed.len());
+    for (row, value) in parsed.iter().enumerate() {
+        let x = match value {
+            Some(x) => x,
+            None if text(row).is_empty() => {
                 return Err((
                     row,
-                    format!(
-                        "{x} is not an allowed level; expected one of {}",
-                        list(levels)
-                    ),
-                ));
+                    format!("empty cell; expected a number in {}", unit_text(spec)),
+                ))
             }
-        }
+            None => text(row).parse::<f64>().map_err(|_| {
+                (
+                    row,
+                    format!(
+                        "`{}` is not a number (expected {})",
+                        text(row),
+                        unit_text(spec)
+                    ),
+                )
+            })?,
+        };
         values.push(x);
     }
-    Ok(Column::new(spec.name.as_str().into(), values))
+    let values = Float64Chunked::from_vec(spec.name.as_str().into(), values);
+    if let Some(row) = values.is_finite().iter().position(|f| f != Some(true)) {
+        return Err((
+            row,
+            format!(
+                "`{}` is not finite; NaN and infinite values are not allowed",
+                text(row)
+            ),
+        ));
+    }
+    if let Some(levels) = &spec.levels {
+        let allowed = |x: f64| {
+            levels
+                .iter()
+                .any(|l| matches!(l, Level::Number(v) if (v - x).abs() <= 1e-9 * v.abs().max(1.0)))
+        };
+        if let Some((row, x)) = values
+            .into_no_null_iter()
+            .enumerate()
+            .find(|&(_, x)| !allowed(x))
+        {
+            return Err((
+                row,
+                format!(
+                    "{x} is not an allowed level; expected one of {}",
+                    list(levels)
+                ),
+            ));
+        }
+    }
+    Ok(values.into_column())
 }
 
 /// A text column: every cell non-empty, one of the allowed levels if any; an
@@ -608,6 +676,10 @@ mod tests {
                 "family,note,lift_N,alpha_deg\nsweep,x,1.5,-5\nsweep,y,2.5,0\ndihedral,z,3.5,5\n".to_owned(),
             ),
             ("no final newline", plain.trim_end().to_owned()),
+            (
+                "cells padded with blanks",
+                "alpha_deg,lift_N,family\n-5 , 1.5,sweep \n 0,2.5 ,sweep\n5,3.5,dihedral\n".to_owned(),
+            ),
             (
                 "units row",
                 "alpha_deg,lift_N,family\ndeg,N,\n-5,1.5,sweep\n0,2.5,sweep\n5,3.5,dihedral\n".to_owned(),
