@@ -13,6 +13,7 @@
 //! - [`statistics`]: sample means with Student-t intervals.
 
 pub mod control;
+pub mod decimal;
 pub mod linsys;
 pub mod polychaos;
 pub mod probability;

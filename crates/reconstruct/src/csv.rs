@@ -8,13 +8,12 @@ use mavpc_aero::tunnel::{columns, DynamicRun, LoadChannel, RawBalanceReadings, S
 pub const CSV_SIGNIFICANT_DIGITS: usize = 10;
 
 /// Shortest decimal text of `value` rounded to `digits` significant digits (plain
-/// notation for magnitudes 1e−4…1e12, exponent notation otherwise). Not the table
-/// formatter `mavpc_render::tables::format_significant`, which pads to `digits`
-/// figures for display (0.521 → `0.5210000000` at 10 digits, here `0.521`).
-pub fn format_significant(value: f64, digits: usize) -> String {
-    let rounded: f64 = format!("{:.*e}", digits.saturating_sub(1), value)
-        .parse()
-        .expect("Rust's exponent format parses back");
+/// notation for magnitudes 1e−4…1e12, exponent notation otherwise). The table
+/// formatter `mavpc_render::tables::format_significant` rounds the same way but
+/// pads to `digits` figures for display (0.521 → `0.5210000000` at 10 digits,
+/// here `0.521`).
+pub fn format_shortest_significant(value: f64, digits: usize) -> String {
+    let rounded = mavpc_numerics::decimal::round_significant(value, digits);
     if rounded == 0.0 {
         "0".to_owned()
     } else if (1e-4..1e12).contains(&rounded.abs()) {
@@ -67,7 +66,7 @@ fn write_csv(provenance: &CsvProvenance, header: &[String], rows: &[Vec<String>]
 }
 
 fn number(value: f64) -> String {
-    format_significant(value, CSV_SIGNIFICANT_DIGITS)
+    format_shortest_significant(value, CSV_SIGNIFICANT_DIGITS)
 }
 
 fn raw_cells(raw: &RawBalanceReadings) -> Vec<String> {
@@ -202,13 +201,16 @@ mod tests {
 
     #[test]
     fn ten_significant_digits() {
-        assert_eq!(format_significant(0.5210, 10), "0.521");
-        assert_eq!(format_significant(1.0 / 3.0, 10), "0.3333333333");
-        assert_eq!(format_significant(-123456.789012345, 10), "-123456.789");
-        assert_eq!(format_significant(6.92994e-5, 10), "6.92994e-5");
-        assert_eq!(format_significant(0.0, 10), "0");
+        assert_eq!(format_shortest_significant(0.5210, 10), "0.521");
+        assert_eq!(format_shortest_significant(1.0 / 3.0, 10), "0.3333333333");
+        assert_eq!(
+            format_shortest_significant(-123456.789012345, 10),
+            "-123456.789"
+        );
+        assert_eq!(format_shortest_significant(6.92994e-5, 10), "6.92994e-5");
+        assert_eq!(format_shortest_significant(0.0, 10), "0");
         let x = std::f64::consts::E;
-        let back: f64 = format_significant(x, 10).parse().unwrap();
+        let back: f64 = format_shortest_significant(x, 10).parse().unwrap();
         assert!(((back - x) / x).abs() < 5e-10);
     }
 }

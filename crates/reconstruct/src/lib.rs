@@ -19,8 +19,8 @@ pub mod reconciled;
 mod static_data;
 
 pub use csv::{
-    dynamic_runs_to_csv_string, format_significant, static_runs_to_csv_string, CsvProvenance,
-    CSV_SIGNIFICANT_DIGITS,
+    dynamic_runs_to_csv_string, format_shortest_significant, static_runs_to_csv_string,
+    CsvProvenance, CSV_SIGNIFICANT_DIGITS,
 };
 pub use dynamic_data::{
     generate_dynamic, DesignPoint, DynamicDesign, DynamicNoise, DynamicTruth, NoiseKind,

@@ -10,6 +10,7 @@
 //! accurate to ~1e-13 and needs no bivariate-normal CDF (statrs has none).
 
 use super::ProbabilityError;
+use crate::polychaos::{gauss_rule, Family};
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 /// Number of Gauss–Legendre nodes per panel of the 2-D rule.
@@ -246,18 +247,11 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// n-point Gauss–Hermite rule for the standard normal weight (probabilists'):
-/// Σ w_i f(x_i) ≈ E[f(ξ)], exact for polynomials of degree ≤ 2n − 1
-/// (Golub–Welsch on the He Jacobi matrix, off-diagonals √k).
+/// Σ w_i f(x_i) ≈ E[f(ξ)], exact for polynomials of degree ≤ 2n − 1, as
+/// (nodes, weights). The one Hermite rule of the project: the polynomial-chaos
+/// quadrature [`gauss_rule`] of [`Family::Hermite`] (Golub–Welsch with
+/// Christoffel weights, accurate to the last bits in the tails too).
 pub fn gauss_hermite(n: usize) -> (Vec<f64>, Vec<f64>) {
-    let mut jacobi = nalgebra::DMatrix::<f64>::zeros(n, n);
-    for k in 1..n {
-        jacobi[(k, k - 1)] = (k as f64).sqrt();
-        jacobi[(k - 1, k)] = (k as f64).sqrt();
-    }
-    let eig = jacobi.symmetric_eigen();
-    let mut pairs: Vec<(f64, f64)> = (0..n)
-        .map(|i| (eig.eigenvalues[i], eig.eigenvectors[(0, i)].powi(2)))
-        .collect();
-    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-    pairs.into_iter().unzip()
+    let rule = gauss_rule(Family::Hermite, n.max(1)).expect("the Hermite family is valid");
+    (rule.nodes, rule.weights)
 }

@@ -321,7 +321,7 @@ pub fn format_significant(x: f64, n: u8) -> String {
     let n = n as i32;
     let a = x.abs();
     // Round first, then decide the exponent, so 9.9996 → "10.00", not "9.9996".
-    let rounded: f64 = format!("{:.*e}", (n - 1) as usize, x).parse().unwrap_or(x);
+    let rounded = mavpc_numerics::decimal::round_significant(x, n as usize);
     let exp = rounded.abs().log10().floor() as i32;
     if !(1e-3..1e6).contains(&a) {
         return format!("{:.*e}", (n - 1) as usize, x);

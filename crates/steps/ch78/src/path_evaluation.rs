@@ -12,33 +12,19 @@ use super::germ_space::{
 use super::lqr::Controller;
 pub use super::path_figures::PathFigure;
 use super::path_figures::{Drawing, FigureContext};
+use super::path_setup::build_flight;
+pub use super::path_setup::{Example, PathEvaluationParams, YesNo};
 use anyhow::Context;
-use mavpc_aero::missions::{
-    evaluate_mission, parse_mission, Mission, MissionEvaluation, MissionFlight, PcClosedLoopFlight,
-    PointMassFlight, Vehicle,
-};
+use mavpc_aero::missions::{evaluate_mission, parse_mission, Mission, MissionEvaluation, Vehicle};
 use mavpc_engine::{
     FigureId, InputFile, InputSpec, Inputs, OutputSpec, Outputs, Step, StepContext, TableId,
     ValueId,
 };
-use mavpc_numerics::control::parametric_tracking_loop;
 use mavpc_numerics::probability::{
     PathEvent, Reconstruction, ScreenedZone, SuccessCriterion, TableRow, TotalProbabilityCheck,
 };
 use mavpc_render::tables::{Precision, Table};
 use serde::{Deserialize, Serialize};
-
-/// Which of the dissertation's examples a mission file is evaluated as.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Example {
-    /// Section 7.3: two no-fly zones and a final position (Figs 7-7…7-12).
-    Chapter7Demo,
-    /// Section 8.3: collision avoidance (Figs 8-2…8-8, Table 8-1).
-    Collision,
-    /// Section 8.4: target sensing (Figs 8-9…8-13, Table 8-2, Eq 8-13).
-    Sensing,
-}
 
 /// The artifacts of one example's evaluation.
 pub struct EvaluationIds {
@@ -234,24 +220,6 @@ impl ProbabilityRow {
     }
 }
 
-/// A yes/no cell.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum YesNo {
-    Yes,
-    No,
-}
-
-impl From<bool> for YesNo {
-    fn from(b: bool) -> Self {
-        if b {
-            Self::Yes
-        } else {
-            Self::No
-        }
-    }
-}
-
 /// The screening of one zone (Section 7.2).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ScreeningRow {
@@ -262,33 +230,6 @@ pub struct ScreeningRow {
     pub poi_x_m: Option<f64>,
     pub probability_at_poi: f64,
     pub kept: YesNo,
-}
-
-mavpc_engine::step_params! {
-    /// Parameters of `path_evaluation`.
-    pub struct PathEvaluationParams {
-        /// The example the mission file is evaluated as (fixes the artifact ids):
-        /// `chapter7_demo` (Figs 7-7…7-12), `collision` (Figs 8-2…8-8,
-        /// Table 8-1) or `sensing` (Figs 8-9…8-13, Table 8-2).
-        example: Example = Example::Collision, unit "";
-        /// How the joint pdfs are rebuilt from the moments: `gaussian` (two
-        /// moments, the dissertation's choice) or `power_normal` (mean, variance,
-        /// skewness and kurtosis per variable with a Gaussian copula, used for a
-        /// variable only where those moments admit a monotone cubic transform;
-        /// elsewhere it falls back to Gaussian).
-        reconstruction: Reconstruction = Reconstruction::Gaussian, unit "";
-        /// Points per axis of the pdf curves and heatmaps in the figures.
-        pdf_grid_points: usize = 121, unit "1";
-        /// Width of a pdf drawn over the map at its POI, as a fraction of the
-        /// x-axis width at the density's maximum (display only).
-        overlay_width_fraction: f64 = 0.08, unit "1";
-        /// Highest PC order tried by the germ-space method's convergence check
-        /// (it starts at the vehicle model's order).
-        germ_max_order: usize = 10, unit "1";
-        /// The germ-space order is accepted when no probability of the table
-        /// changes by more than this from the order below.
-        germ_order_tolerance: f64 = 1e-4, unit "1";
-    }
 }
 
 /// The path-evaluation step.
@@ -317,7 +258,10 @@ pub struct PathEvaluationArtifact {
 impl Step for PathEvaluation {
     type Params = PathEvaluationParams;
     const KIND: &'static str = "path_evaluation";
-    const VERSION: u32 = 2;
+    /// 3: the Eq 7-20 moment matching integrates with the project's one
+    /// Gauss–Hermite rule (Christoffel weights), which moves Tables 8-1/8-2 by
+    /// at most 2.2e-11.
+    const VERSION: u32 = 3;
     const SUMMARY: &'static str =
         "Algorithms 7.1/7.2 and the germ-space method on one mission: POIs, conditional-probability tree, mission success (Ch. 7–8)";
 
@@ -414,65 +358,6 @@ impl Step for PathEvaluation {
         }
         out.value(EVALUATION, &artifact)?;
         Ok(out)
-    }
-}
-
-/// The vehicle of `mission` and the provenance notes of its model and geometry.
-pub(super) fn build_flight(
-    mission: &Mission,
-    mission_path: &str,
-    controller: Option<&Controller>,
-    higher_moments: bool,
-    order: Option<usize>,
-) -> anyhow::Result<(Box<dyn MissionFlight>, Vec<String>)> {
-    let geometry = format!(
-        "Mission geometry from {}: reconstructed from the dissertation's figure axes and text (see the file), so probabilities compare with the published ones only qualitatively.",
-        mission_path
-    );
-    match &mission.vehicle {
-        Vehicle::ConstantVelocity {
-            speed_m_s,
-            initial_state,
-        } => {
-            let flight = PointMassFlight::new(speed_m_s.value, initial_state, mission.time_grid())
-                .with_context(|| format!("{}: the constant-velocity vehicle", mission_path))?;
-            let note = format!(
-                "Vehicle: the constant-velocity point mass of Section 7.3 at {} m/s with Gaussian (u, v), propagated exactly (no aerodynamic model, no tunnel data).",
-                speed_m_s.value
-            );
-            Ok((Box::new(flight), vec![note, geometry]))
-        }
-        Vehicle::GenMavClosedLoop(vehicle) => {
-            let controller = controller.ok_or_else(|| {
-                anyhow::anyhow!(
-                    "{}: a closed-loop GenMAV mission needs the `controller` input (lqr.controller)",
-                    mission_path
-                )
-            })?;
-            let v = &controller.vehicle;
-            let closed_loop =
-                parametric_tracking_loop(&v.model.model, &controller.gains, &v.reference_flight)?;
-            let order = order.unwrap_or(v.pc_order);
-            let heading = mission
-                .heading_signal()
-                .ok_or_else(|| anyhow::anyhow!("{}: no heading command", mission_path))?;
-            let flight = PcClosedLoopFlight::new(
-                closed_loop,
-                v.turbulence_mean_pct,
-                v.turbulence_sd_pct,
-                order,
-                heading,
-                mission.time_grid(),
-                &vehicle.initial_conditions,
-                higher_moments,
-            )
-            .with_context(|| format!("{}: the PC closed loop", mission_path))?;
-            let note = format!(
-                "Vehicle: {} under the Eq 8-9 tracker with the Eq 3-56 kinematics, expanded in He_0…He_{} of I ~ N({}, {}²) % (Eq 8-10). {}",
-                v.model.equation, order, v.turbulence_mean_pct, v.turbulence_sd_pct, v.model.data_note
-            );
-            Ok((Box::new(flight), vec![note, geometry]))
-        }
     }
 }
 
