@@ -7,7 +7,7 @@
 //! table changes by more than a tolerance.
 
 use super::lqr::{Controller, CONTROLLER};
-use super::path_evaluation::{build_flight, PathEvaluationParams, YesNo};
+use super::path_setup::{build_flight, PathEvaluationParams, YesNo};
 use anyhow::Context;
 use mavpc_aero::missions::{
     evaluate_mission, germ_space_mission, monte_carlo_mission, parse_mission, Mission,

@@ -12,6 +12,7 @@ pub mod lqr;
 pub mod path_evaluation;
 mod path_figures;
 pub mod path_monte_carlo;
+mod path_setup;
 pub mod printed_control;
 
 pub use assess::assess;

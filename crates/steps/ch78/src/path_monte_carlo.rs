@@ -9,7 +9,8 @@
 use super::decomposition::{crossing_panel, CrossingDistribution, GaussianFit};
 use super::germ_space::{self, TableProbabilities};
 use super::lqr::Controller;
-use super::path_evaluation::{build_flight, Example, PathEvaluationArtifact, YesNo};
+use super::path_evaluation::{Example, PathEvaluationArtifact, YesNo};
+use super::path_setup::build_flight;
 use anyhow::Context;
 use mavpc_aero::missions::{monte_carlo_mission, parse_mission, Mission, MissionFlight};
 use mavpc_engine::{
