@@ -123,8 +123,8 @@ fn steps(pipeline_file: &Path, registry: &Registry) -> anyhow::Result<Vec<Measur
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let scratch = std::env::temp_dir().join(format!("mavpc-bench-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&scratch);
+    let scratch_dir = tempfile::Builder::new().prefix("mavpc-bench-").tempdir()?;
+    let scratch = scratch_dir.path();
     copy_dir(&root.join("data"), &scratch.join("data"))?;
     let name = pipeline_file
         .file_name()
@@ -139,7 +139,6 @@ fn steps(pipeline_file: &Path, registry: &Registry) -> anyhow::Result<Vec<Measur
         },
         &SilentReporter,
     );
-    let _ = std::fs::remove_dir_all(&scratch);
     let summary = summary?;
     let mut out: Vec<Measurement> = summary
         .outcomes

@@ -124,12 +124,15 @@ fn registry() -> Registry {
 }
 
 /// A scratch project with the Case data file and a pipeline.
-struct Project(PathBuf);
+struct Project {
+    dir: PathBuf,
+    _scratch: tempfile::TempDir,
+}
 
 impl Project {
     fn new(tag: &str, pipeline: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("mavpc-case-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
+        let scratch = common::scratch_dir(&format!("case-{tag}"));
+        let dir = scratch.path().to_path_buf();
         std::fs::create_dir_all(dir.join("data/case1967")).unwrap();
         std::fs::copy(
             repo().join("data/case1967/aircraft.yaml"),
@@ -137,11 +140,14 @@ impl Project {
         )
         .unwrap();
         std::fs::write(dir.join("pipeline.yaml"), pipeline).unwrap();
-        Self(dir)
+        Self {
+            dir,
+            _scratch: scratch,
+        }
     }
 
     fn run(&self) -> RunSummary {
-        let p = Pipeline::load(&self.0.join("pipeline.yaml"), &registry()).unwrap();
+        let p = Pipeline::load(&self.dir.join("pipeline.yaml"), &registry()).unwrap();
         let summary = Engine::new(&p)
             .run(&RunOptions::default(), &SilentReporter)
             .unwrap();
@@ -154,7 +160,7 @@ impl Project {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_mavpc"))
             .args(["run", "pipeline.yaml"])
             .env("RAYON_NUM_THREADS", threads.to_string())
-            .current_dir(&self.0)
+            .current_dir(&self.dir)
             .output()
             .unwrap();
         assert!(
@@ -166,19 +172,14 @@ impl Project {
 
     fn table(&self, id: impl ArtifactName) -> Vec<BTreeMap<String, String>> {
         let id = id.artifact_name();
-        let text = std::fs::read_to_string(self.0.join("results/tables").join(format!("{id}.csv")))
-            .unwrap_or_else(|e| panic!("table {id}: {e}"));
+        let text =
+            std::fs::read_to_string(self.dir.join("results/tables").join(format!("{id}.csv")))
+                .unwrap_or_else(|e| panic!("table {id}: {e}"));
         read_csv(&text)
     }
 
     fn bytes(&self, relative: &str) -> Vec<u8> {
-        std::fs::read(self.0.join(relative)).unwrap_or_else(|e| panic!("{relative}: {e}"))
-    }
-}
-
-impl Drop for Project {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
+        std::fs::read(self.dir.join(relative)).unwrap_or_else(|e| panic!("{relative}: {e}"))
     }
 }
 
@@ -248,7 +249,7 @@ steps:
 #[test]
 fn model_tables_carry_the_verified_reference_values() {
     let project = Project::new("model", &case_pipeline(2, 1));
-    let p = Pipeline::load(&project.0.join("pipeline.yaml"), &registry()).unwrap();
+    let p = Pipeline::load(&project.dir.join("pipeline.yaml"), &registry()).unwrap();
     let summary = Engine::new(&p)
         .run(
             &RunOptions {
@@ -356,7 +357,7 @@ fn model_tables_carry_the_verified_reference_values() {
     );
     assert!(rel(num(row, "sigma_alpha_rad"), 0.04599) < 1e-3);
     for f in [FIG_1, FIG_2] {
-        assert!(project.0.join(figure_file(f, "svg")).exists());
+        assert!(project.dir.join(figure_file(f, "svg")).exists());
     }
 }
 
@@ -417,7 +418,7 @@ fn replicated_program_is_deterministic_and_complete() {
         .chain(&eta_figures)
         .chain(&[FIG_13, FIG_14])
     {
-        assert!(first.0.join(figure_file(*f, "png")).exists());
+        assert!(first.dir.join(figure_file(*f, "png")).exists());
     }
 }
 
@@ -521,11 +522,11 @@ fn genmav_monte_carlo_agrees_with_polynomial_chaos() {
         "{short:?}"
     );
     assert!(project
-        .0
+        .dir
         .join("paper_figures/ch9_scheduled_dryden_histories.svg")
         .exists());
     assert!(project
-        .0
+        .dir
         .join("paper_figures/ch6_time_domain_mc_vs_pc_trajectories.svg")
         .exists());
 }
@@ -543,7 +544,7 @@ fn an_initial_state_of_the_wrong_size_fails_with_a_message() {
             "samples: 50\n      initial_state: [1.0, 2.0]",
         ),
     );
-    let p = Pipeline::load(&project.0.join("pipeline.yaml"), &registry).unwrap();
+    let p = Pipeline::load(&project.dir.join("pipeline.yaml"), &registry).unwrap();
     let summary = Engine::new(&p)
         .run(&RunOptions::default(), &SilentReporter)
         .unwrap();

@@ -29,14 +29,15 @@ use std::path::{Path, PathBuf};
 
 struct Project {
     dir: PathBuf,
+    _scratch: tempfile::TempDir,
 }
 
 impl Project {
     /// A scratch copy of pipeline.yaml and data/, with the Chapter 6 steps run.
     fn run(tag: &str) -> Self {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-        let dir = std::env::temp_dir().join(format!("mavpc-ch6-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
+        let scratch = common::scratch_dir(&format!("ch6-{tag}"));
+        let dir = scratch.path().to_path_buf();
         copy_dir(&root.join("data"), &dir.join("data"));
         std::fs::copy(root.join("pipeline.yaml"), dir.join("pipeline.yaml")).unwrap();
         let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::registry()).unwrap();
@@ -50,7 +51,10 @@ impl Project {
             )
             .unwrap();
         assert!(summary.failed().is_empty(), "{:?}", summary.failed());
-        Self { dir }
+        Self {
+            dir,
+            _scratch: scratch,
+        }
     }
 
     fn model(&self, id: ModelId) -> Value {
@@ -84,12 +88,6 @@ fn figure_path(id: FigureId, extension: &str) -> String {
 
 fn document_path(id: DocumentId) -> String {
     format!("results/{}", id.path())
-}
-
-impl Drop for Project {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.dir);
-    }
 }
 
 /// The printed matrices of entry `id` of data/published/roberts2012_ch6.yaml.

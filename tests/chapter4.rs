@@ -38,12 +38,15 @@ steps:
 ";
 
 /// A scratch project with the shipped tunnel data.
-struct Project(PathBuf);
+struct Project {
+    dir: PathBuf,
+    _scratch: tempfile::TempDir,
+}
 
 impl Project {
     fn new(tag: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("mavpc-ch4-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
+        let scratch = common::scratch_dir(&format!("ch4-{tag}"));
+        let dir = scratch.path().to_path_buf();
         std::fs::create_dir_all(dir.join("data/tunnel")).unwrap();
         for f in [
             "static_rmit.csv",
@@ -57,11 +60,14 @@ impl Project {
             .unwrap();
         }
         std::fs::write(dir.join("pipeline.yaml"), PIPELINE).unwrap();
-        Self(dir)
+        Self {
+            dir,
+            _scratch: scratch,
+        }
     }
 
     fn run(&self) -> RunSummary {
-        let p = Pipeline::load(&self.0.join("pipeline.yaml"), &mavpc::registry()).unwrap();
+        let p = Pipeline::load(&self.dir.join("pipeline.yaml"), &mavpc::registry()).unwrap();
         Engine::new(&p)
             .run(&RunOptions::default(), &SilentReporter)
             .unwrap()
@@ -69,13 +75,7 @@ impl Project {
 
     /// A published CSV table as rows of cells.
     fn table(&self, id: &str) -> Vec<BTreeMap<String, String>> {
-        read_csv(&self.0.join("results/tables").join(format!("{id}.csv")))
-    }
-}
-
-impl Drop for Project {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
+        read_csv(&self.dir.join("results/tables").join(format!("{id}.csv")))
     }
 }
 
@@ -318,7 +318,7 @@ fn new_tunnel_data_rerun_only_their_downstream_and_the_outputs_follow_them() {
             details: vec![],
         },
     );
-    std::fs::write(project.0.join("data/tunnel/dynamic_reef_sweep.csv"), text).unwrap();
+    std::fs::write(project.dir.join("data/tunnel/dynamic_reef_sweep.csv"), text).unwrap();
 
     let summary = project.run();
     assert_eq!(
@@ -352,7 +352,7 @@ fn new_tunnel_data_rerun_only_their_downstream_and_the_outputs_follow_them() {
 #[test]
 fn bad_tunnel_data_fail_with_a_located_error_and_publish_nothing() {
     let project = Project::new("bad");
-    let path = project.0.join("data/tunnel/static_rmit.csv");
+    let path = project.dir.join("data/tunnel/static_rmit.csv");
     let text = std::fs::read_to_string(&path).unwrap();
     // Corrupt the lift of the fifth data row.
     let mut lines: Vec<String> = text.lines().map(str::to_owned).collect();
@@ -369,7 +369,7 @@ fn bad_tunnel_data_fail_with_a_located_error_and_publish_nothing() {
 
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_mavpc"))
         .args(["run", "pipeline.yaml"])
-        .current_dir(&project.0)
+        .current_dir(&project.dir)
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(1), "a failed step exits with 1");
@@ -383,11 +383,11 @@ fn bad_tunnel_data_fail_with_a_located_error_and_publish_nothing() {
         "stderr:\n{stderr}\nexpected: {expected}"
     );
     assert!(
-        !project.0.join("results/tables/table_4_1.csv").exists(),
+        !project.dir.join("results/tables/table_4_1.csv").exists(),
         "nothing of the failed step is published"
     );
     assert!(
-        project.0.join("results/tables/table_4_13.csv").exists(),
+        project.dir.join("results/tables/table_4_13.csv").exists(),
         "independent steps still ran"
     );
 }

@@ -82,12 +82,13 @@ fn root() -> PathBuf {
 /// to `samples` paths per example to keep the test short.
 struct Project {
     dir: PathBuf,
+    _scratch: tempfile::TempDir,
 }
 
 impl Project {
     fn new(tag: &str, samples: u64) -> Self {
-        let dir = std::env::temp_dir().join(format!("mavpc-ch8-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
+        let scratch = common::scratch_dir(&format!("ch8-{tag}"));
+        let dir = scratch.path().to_path_buf();
         for sub in ["data/avl", "data/missions"] {
             std::fs::create_dir_all(dir.join(sub)).unwrap();
         }
@@ -107,7 +108,10 @@ impl Project {
             std::fs::write(dir.join(&rel), text).unwrap();
         }
         std::fs::write(dir.join("pipeline.yaml"), pipeline_text()).unwrap();
-        Self { dir }
+        Self {
+            dir,
+            _scratch: scratch,
+        }
     }
 
     fn run(&self) -> Vec<(String, Outcome)> {
@@ -143,12 +147,6 @@ impl Project {
 
     fn published(&self) -> BTreeMap<String, Vec<u8>> {
         common::published_files(&self.dir, &["manifest.json"])
-    }
-}
-
-impl Drop for Project {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.dir);
     }
 }
 

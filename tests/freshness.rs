@@ -17,8 +17,8 @@ use mavpc_engine::{Engine, Freshness, Pipeline, RunOptions, SilentReporter};
 
 #[test]
 fn a_clone_without_the_cache_is_fresh_and_a_run_is_a_no_op() {
-    let dir = std::env::temp_dir().join(format!("mavpc-clone-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = common::scratch_dir("clone");
+    let dir = scratch.path().to_path_buf();
     for d in ["data", "paper_figures"] {
         copy_dir(&repo().join(d), &dir.join(d));
     }
@@ -54,7 +54,6 @@ fn a_clone_without_the_cache_is_fresh_and_a_run_is_a_no_op() {
         .collect();
     assert!(ran.is_empty(), "a run in a clone ran {ran:?}");
     let after = published_files(&dir, &[]);
-    let _ = std::fs::remove_dir_all(&dir);
     assert!(after == committed, "a no-op run changed published files");
 }
 
@@ -74,8 +73,8 @@ fn manifest_without_producers(bytes: &[u8]) -> serde_json::Value {
 
 #[test]
 fn committed_results_are_what_the_pipeline_produces() {
-    let dir = std::env::temp_dir().join(format!("mavpc-freshness-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch = common::scratch_dir("freshness");
+    let dir = scratch.path().to_path_buf();
     copy_dir(&repo().join("data"), &dir.join("data"));
     std::fs::copy(repo().join("pipeline.yaml"), dir.join("pipeline.yaml")).unwrap();
     let p = Pipeline::load(&dir.join("pipeline.yaml"), &mavpc::registry()).unwrap();
@@ -86,7 +85,6 @@ fn committed_results_are_what_the_pipeline_produces() {
 
     let fresh = published_files(&dir, &[]);
     let committed = published_files(&repo(), &[]);
-    let _ = std::fs::remove_dir_all(&dir);
     let mut stale = Vec::new();
     for (path, bytes) in &fresh {
         let same = match committed.get(path) {

@@ -350,8 +350,8 @@ mod tests {
 
     #[test]
     fn lists_exactly_the_values_that_changed_beyond_their_printed_digits() {
-        let root = std::env::temp_dir().join(format!("mavpc-diff-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&root);
+        let scratch = tempfile::tempdir().unwrap();
+        let root = scratch.path();
         let a = side(&root.join("a"), 5, 0.5211, 0.25);
         // 0.52114 prints as 0.521 like 0.5211: no change; any change of a
         // model number is one.
@@ -379,6 +379,5 @@ mod tests {
             vec![change("b/models/eq_1.json.A[0][1]", "0.25", "0.2500001")]
         );
         assert!(d.only_in.is_empty());
-        std::fs::remove_dir_all(&root).unwrap();
     }
 }

@@ -8,6 +8,15 @@ pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// A scratch directory for one test (`mavpc-<tag>-…` under the system's
+/// temporary directory), removed when the guard drops, a failing test's too.
+pub fn scratch_dir(tag: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("mavpc-{tag}-"))
+        .tempdir()
+        .expect("a scratch directory under the system's temporary directory")
+}
+
 /// Copies the tree `from` into `to` (created), e.g. the shipped `data/` into a
 /// scratch project.
 pub fn copy_dir(from: &Path, to: &Path) {

@@ -404,8 +404,8 @@ mod tests {
 
     #[test]
     fn a_held_lock_is_waited_for_then_reported() {
-        let dir = tempdir("lock");
-        let cache = Cache::open(&dir).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let cache = Cache::open(dir.path()).unwrap();
         let held = cache.lock().unwrap();
         let t0 = std::time::Instant::now();
         let err = cache.lock().unwrap_err();
@@ -426,8 +426,8 @@ mod tests {
 
     #[test]
     fn objects_round_trip_and_corruption_is_detected() {
-        let dir = tempdir("objects");
-        let cache = Cache::open(&dir).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let cache = Cache::open(dir.path()).unwrap();
         let r = cache.put(b"hello").unwrap();
         assert_eq!(cache.get(&r).unwrap(), b"hello");
         std::fs::write(cache.object_path(&r.object), b"hellO").unwrap();
@@ -439,7 +439,6 @@ mod tests {
         assert!(matches!(cache.get(&r), Err(ObjectError::Missing(_))));
         cache.put(b"hello").unwrap();
         assert!(cache.verify(&r).is_ok());
-        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
@@ -468,11 +467,5 @@ mod tests {
             assert_ne!(v.key(), base.key());
         }
         assert_eq!(base.clone().key(), base.key());
-    }
-
-    fn tempdir(tag: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("mavpc-cache-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        d
     }
 }
