@@ -24,6 +24,8 @@ impl Step for Report {
     type Params = ReportParams;
     const KIND: &'static str = "report";
     const VERSION: u32 = 7;
+    /// REPORT.md links our figures relative to the results directory.
+    const READS_LAYOUT: bool = true;
     const SUMMARY: &'static str =
         "REPORT.md: every published table and figure beside ours, verdicts, errata, conventions";
 

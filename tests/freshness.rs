@@ -55,6 +55,26 @@ fn a_clone_without_the_cache_is_fresh_and_a_run_is_a_no_op() {
     assert!(ran.is_empty(), "a run in a clone ran {ran:?}");
     let after = published_files(&dir, &[]);
     assert!(after == committed, "a no-op run changed published files");
+
+    // Published elsewhere, only the report (whose links depend on where it
+    // is published) is stale: its cached REPORT.md cannot serve both places.
+    let elsewhere = Pipeline::load_with(
+        &dir.join("pipeline.yaml"),
+        &mavpc::registry(),
+        &mavpc_engine::Overrides {
+            set: Vec::new(),
+            results: Some(dir.join("experiments/a")),
+        },
+    )
+    .unwrap();
+    let status = Engine::new(&elsewhere).status(&[], false).unwrap();
+    let stale: Vec<_> = status
+        .steps
+        .iter()
+        .filter(|(_, f)| !matches!(f, Freshness::Fresh { .. }))
+        .map(|(name, _)| name.as_str())
+        .collect();
+    assert_eq!(stale, vec!["report"], "stale when publishing elsewhere");
 }
 
 /// The manifest with every `produced_by` and `cost` removed.

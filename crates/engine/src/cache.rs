@@ -53,6 +53,13 @@ pub struct KeyMaterial {
     /// Per input slot, each source (`data/x.csv` or `step.artifact`) with the
     /// hash of its content.
     pub inputs: BTreeMap<String, Vec<InputHash>>,
+    /// The directories the run publishes into (results, figures), only for a
+    /// step whose outputs depend on them (the report links our figures
+    /// relative to the results directory): a `--results` run must not leave
+    /// its links in the cache for the default layout. Absent for every other
+    /// step, so their keys do not depend on where they are published.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub layout: Option<[String; 2]>,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -457,8 +464,10 @@ mod tests {
                     artifact: false,
                 }],
             )]),
+            layout: None,
         };
-        let mut variants = vec![base.clone(); 4];
+        let mut variants = vec![base.clone(); 5];
+        variants[4].layout = Some(["results".into(), "paper_figures".into()]);
         variants[0].version = 2;
         variants[1].params = serde_json::json!({"order": 6});
         variants[2].inputs.get_mut("data").unwrap()[0].hash = "h2".into();

@@ -128,6 +128,8 @@ pub struct StepInstance {
     pub name: String,
     pub kind: &'static str,
     pub version: u32,
+    /// Whether the step's key includes the publication directories.
+    pub reads_layout: bool,
     pub description: Option<String>,
     /// Canonical parameters (typed, defaults filled in).
     pub params: serde_json::Value,
@@ -300,6 +302,7 @@ impl Pipeline {
                 name: name.clone(),
                 kind: kind.kind(),
                 version: kind.version(),
+                reads_layout: kind.reads_layout(),
                 description: step.description.clone(),
                 params: p.params,
                 outputs: p.outputs,

@@ -47,6 +47,9 @@ pub struct StepEntry {
     pub key: String,
     pub params: serde_json::Value,
     pub inputs: BTreeMap<String, Vec<InputHash>>,
+    /// The publication directories, for a step whose key includes them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub layout: Option<[String; 2]>,
     pub produced_by: Producer,
     /// What the run took (absent for records rebuilt from a clone).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -67,6 +70,7 @@ impl StepEntry {
                 version: self.version,
                 params: self.params.clone(),
                 inputs: self.inputs.clone(),
+                layout: self.layout.clone(),
             },
             produced_by: self.produced_by.clone(),
             cost: self.cost.clone(),
@@ -125,6 +129,7 @@ pub fn write(
                 key: r.key.clone(),
                 params: r.material.params.clone(),
                 inputs: r.material.inputs.clone(),
+                layout: r.material.layout.clone(),
                 produced_by: r.produced_by.clone(),
                 cost: r.cost.clone(),
                 artifacts: r.artifacts.clone(),

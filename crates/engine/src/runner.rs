@@ -497,7 +497,7 @@ impl<'p> Engine<'p> {
         if !pending.is_empty() {
             return Err(pending);
         }
-        Ok(key_material(step, inputs))
+        Ok(key_material(step, inputs, &self.layout))
     }
 
     /// Why a step whose upstream is not fresh would run: its own changes
@@ -518,7 +518,7 @@ impl<'p> Engine<'p> {
             reasons.insert(0, "never run".into());
             return reasons;
         };
-        let partial = key_material(step, last.inputs.clone());
+        let partial = key_material(step, last.inputs.clone(), &self.layout);
         let mut own = diff_material(&partial, &last);
         for binding in &step.inputs {
             for source in &binding.sources {
@@ -856,8 +856,13 @@ fn thread_cpu_seconds() -> f64 {
     }
 }
 
-/// The key material of `step` as configured, with `inputs` as its input hashes.
-fn key_material(step: &StepInstance, inputs: BTreeMap<String, Vec<InputHash>>) -> KeyMaterial {
+/// The key material of `step` as configured, with `inputs` as its input
+/// hashes (and the publication directories if its outputs depend on them).
+fn key_material(
+    step: &StepInstance,
+    inputs: BTreeMap<String, Vec<InputHash>>,
+    layout: &Layout,
+) -> KeyMaterial {
     KeyMaterial {
         engine: ENGINE_KEY_VERSION,
         step: step.name.clone(),
@@ -865,6 +870,9 @@ fn key_material(step: &StepInstance, inputs: BTreeMap<String, Vec<InputHash>>) -
         version: step.version,
         params: step.params.clone(),
         inputs,
+        layout: step
+            .reads_layout
+            .then(|| [layout.results.clone(), layout.figures.clone()]),
     }
 }
 
@@ -939,6 +947,13 @@ fn explain_against(material: &KeyMaterial, last: Option<&KeyMaterial>) -> Vec<St
 }
 
 /// Human-readable differences between two key materials.
+fn show_layout(layout: &Option<[String; 2]>) -> String {
+    layout.as_ref().map_or_else(
+        || "an unrecorded place".into(),
+        |[r, f]| format!("`{r}` and `{f}`"),
+    )
+}
+
 fn diff_material(now: &KeyMaterial, before: &KeyMaterial) -> Vec<String> {
     let mut reasons = Vec::new();
     if now.engine != before.engine {
@@ -950,6 +965,13 @@ fn diff_material(now: &KeyMaterial, before: &KeyMaterial) -> Vec<String> {
         reasons.push(format!(
             "step version {} → {} (algorithm changed)",
             before.version, now.version
+        ));
+    }
+    if now.layout != before.layout {
+        reasons.push(format!(
+            "published into {} instead of {}",
+            show_layout(&now.layout),
+            show_layout(&before.layout)
         ));
     }
     if now.params != before.params {

@@ -203,6 +203,9 @@ pub trait Step: Send + Sync + 'static {
     const KIND: &'static str;
     /// Bumped whenever the algorithm or its outputs change: part of the cache key.
     const VERSION: u32;
+    /// Whether the outputs depend on where the run publishes (the results and
+    /// figures directories); the cache key then includes them.
+    const READS_LAYOUT: bool = false;
     /// One line for `mavpc steps`.
     const SUMMARY: &'static str;
 
@@ -226,6 +229,7 @@ pub struct Prepared {
 pub trait StepKind: Send + Sync {
     fn kind(&self) -> &'static str;
     fn version(&self) -> u32;
+    fn reads_layout(&self) -> bool;
     fn summary(&self) -> &'static str;
     fn param_docs(&self) -> Vec<ParamDoc>;
     fn inputs(&self) -> Vec<InputSpec>;
@@ -251,6 +255,10 @@ impl<S: Step> StepKind for Registered<S> {
 
     fn version(&self) -> u32 {
         S::VERSION
+    }
+
+    fn reads_layout(&self) -> bool {
+        S::READS_LAYOUT
     }
 
     fn summary(&self) -> &'static str {
