@@ -1,7 +1,7 @@
 //! From comparisons to a verdict for every published table, figure, equation
 //! and quoted value.
 
-use crate::comparison::{Printed, Tolerance};
+use crate::comparison::{Interval, Printed, Tolerance};
 use crate::context::{Comparison, Context};
 use mavpc_published::PublishedEntry;
 use mavpc_render::figures::{Figure, Panel, SeriesKind};
@@ -431,6 +431,43 @@ pub fn printed_tolerance(printed: &str) -> Tolerance {
 /// `key`.
 pub fn printed_cell<'e>(entry: &'e PublishedEntry, key: &str, column: &str) -> Option<&'e str> {
     entry.cell(entry.row_labelled(key).ok()?, column).ok()
+}
+
+/// Printed matrix `symbol` of `entry` (`rows` × `columns`), every entry
+/// parsed from the text `text(row, column, printed)` gives (the printed text,
+/// or an erratum's correction); None if the size differs or an entry is
+/// missing or not a number.
+pub fn printed_matrix(
+    entry: &PublishedEntry,
+    symbol: &str,
+    (rows, columns): (usize, usize),
+    text: impl Fn(usize, usize, &str) -> Option<String>,
+) -> Option<Vec<Vec<Printed>>> {
+    let printed = entry.matrices.get(symbol)?;
+    if printed.len() != rows || printed.iter().any(|r| r.len() != columns) {
+        return None;
+    }
+    printed
+        .iter()
+        .enumerate()
+        .map(|(i, row)| {
+            row.iter()
+                .enumerate()
+                .map(|(j, t)| Printed::parse(&text(i, j, t)?))
+                .collect()
+        })
+        .collect()
+}
+
+/// What a printed matrix entry can stand for: a printed integer (a
+/// structural 0, the kinematic 1) is exact, anything else lies within half a
+/// unit of its last digit.
+pub fn printed_entry_range(p: &Printed) -> Interval {
+    if p.value.fract() == 0.0 && !p.text.contains(['.', 'e', 'E']) {
+        Interval::exact(p.value)
+    } else {
+        Interval::printed_value(p)
+    }
 }
 
 /// The largest relative difference among the comparisons outside tolerance.

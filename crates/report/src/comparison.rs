@@ -54,6 +54,11 @@ pub enum Tolerance {
     /// printed digits (interval arithmetic): ours must lie in that range or
     /// round to the printed text.
     InputRounding(Interval),
+    /// A printed-model control: the value recomputed from other printed
+    /// numbers of the publication, whose rounding allows this range. The
+    /// printed value follows from them when the range meets the half-unit
+    /// interval of its digits.
+    PrintedInputs(Interval),
 }
 
 impl Default for Tolerance {
@@ -69,7 +74,7 @@ impl Tolerance {
             Tolerance::LastDigit(units) => units * 2.0 * printed.half_unit,
             Tolerance::Relative(r) => r * printed.value.abs(),
             Tolerance::Absolute(a) => a,
-            Tolerance::InputRounding(range) => {
+            Tolerance::InputRounding(range) | Tolerance::PrintedInputs(range) => {
                 range.distance_to_edge(printed.value).max(printed.half_unit)
             }
         }
@@ -81,11 +86,8 @@ impl Tolerance {
             Tolerance::LastDigit(_) => format!("±{}", short(self.bound(printed))),
             Tolerance::Relative(r) => format!("{} %", short(100.0 * r)),
             Tolerance::Absolute(a) => format!("±{}", short(a)),
-            Tolerance::InputRounding(r) => format!(
-                "input rounding {} … {}",
-                mavpc_render::tables::format_significant(r.lo, 4),
-                mavpc_render::tables::format_significant(r.hi, 4)
-            ),
+            Tolerance::InputRounding(r) => format!("input rounding {}", r.describe()),
+            Tolerance::PrintedInputs(r) => format!("printed inputs allow {}", r.describe()),
         }
     }
 }
@@ -124,6 +126,7 @@ pub fn check(printed: &Printed, ours: f64, tolerance: Tolerance) -> NumberCheck 
         Tolerance::InputRounding(range) => {
             range.hull(Interval::printed_value(printed)).contains(ours)
         }
+        Tolerance::PrintedInputs(range) => range.meets(Interval::printed_value(printed)),
         _ => absolute_difference <= bound * (1.0 + 1e-9) + 1e-300,
     };
     NumberCheck {
@@ -158,6 +161,15 @@ impl Interval {
         }
     }
 
+    /// "lo … hi" at four significant figures.
+    pub fn describe(&self) -> String {
+        format!(
+            "{} … {}",
+            mavpc_render::tables::format_significant(self.lo, 4),
+            mavpc_render::tables::format_significant(self.hi, 4)
+        )
+    }
+
     pub fn exact(x: f64) -> Self {
         Self { lo: x, hi: x }
     }
@@ -165,6 +177,12 @@ impl Interval {
     pub fn contains(&self, x: f64) -> bool {
         let slack = 1e-12 * self.lo.abs().max(self.hi.abs());
         x >= self.lo - slack && x <= self.hi + slack
+    }
+
+    /// Whether the two intervals share a point.
+    pub fn meets(&self, other: Interval) -> bool {
+        let slack = 1e-12 * self.lo.abs().max(self.hi.abs());
+        self.lo <= other.hi + slack && other.lo <= self.hi + slack
     }
 
     /// The smallest interval holding both.
@@ -302,6 +320,22 @@ mod tests {
             Interval { lo: -2.0, hi: 1.0 }.abs(),
             Interval { lo: 0.0, hi: 2.0 }
         );
+    }
+
+    #[test]
+    fn a_printed_value_follows_from_printed_inputs_when_their_range_meets_it() {
+        // Eq 6-40's Z_w slope from the printed Eq 6-38: −0.444 + 2·3.5·0.0985
+        // = 0.2455 ± 0.00085 holds the printed 0.2448, which the half-unit
+        // rule alone would reject.
+        let seven = Interval::exact(7.0);
+        let r = Interval::printed("-0.444").unwrap() + seven * Interval::printed("0.0985").unwrap();
+        let p = Printed::parse("0.2448").unwrap();
+        let mid = 0.5 * (r.lo + r.hi);
+        assert!(check(&p, mid, Tolerance::PrintedInputs(r)).within);
+        assert!(!check(&p, mid, Tolerance::default()).within);
+        let narrow = Interval::exact(mid);
+        assert!(!check(&p, mid, Tolerance::PrintedInputs(narrow)).within);
+        assert!(!check(&p, f64::NAN, Tolerance::PrintedInputs(r)).within);
     }
 
     #[test]
