@@ -8,18 +8,18 @@ use crate::lqr::{
 };
 use crate::path_evaluation::{self as evaluation, EvaluationIds, ProbabilityRow, YesNo, FIG_8_11};
 use crate::path_monte_carlo::{self as monte_carlo, MonteCarloIds, MonteCarloRow};
-use crate::printed_control::gains_from_printed_model;
-use mavpc_engine::{ModelId, TableId};
-use mavpc_numerics::probability::{
-    chain_rule_atoms, probability_label, TotalProbabilityCheck, ZoneKind,
+use crate::printed_control::{
+    gains_from_printed_model, linearized_printed_quadratic, printed_linear_model,
+    LongitudinalRanges, PrintedTree,
 };
+use mavpc_engine::{ModelId, TableId};
+use mavpc_numerics::probability::{chain_rule_atoms, TotalProbabilityCheck, ZoneKind};
 use mavpc_published::ErratumKind;
 use mavpc_published::PublishedEntry;
-use mavpc_report::assess::{axis_notes, short, Assessment, Evidence};
-use mavpc_report::comparison::{Interval, Tolerance};
+use mavpc_report::assess::{axis_notes, printed_cell, short, Assessment, Evidence};
+use mavpc_report::comparison::{Interval, Printed, Tolerance};
 use mavpc_report::context::{Comparison, Context};
 use serde::de::DeserializeOwned;
-use std::collections::BTreeMap;
 
 /// Why the mission probabilities can only be compared qualitatively.
 const RECONSTRUCTED_MISSIONS: &str = "The dissertation gives the mission geometry, the heading command and the \
@@ -32,9 +32,9 @@ Eq 8-12/8-13), which the tests check for ours.";
 const LONGITUDINAL_FROM_CHAIN: &str = "The longitudinal block is Eq 6-40 as the Chapter 4–6 chain regenerates it \
 from the reconstructed tunnel data (linearize.model), not the printed Eq 6-40: its entries differ from the \
 printed ones in the third or fourth figure (e.g. X_u −0.02802 against −0.02798), and the longitudinal gains \
-inherit that (K(1,θ) 5.322 against 5.325). The printed-model control rows design the same tracker on the \
-printed Eq 8-2 and Eq 8-8 digits: where they too miss, the printed gains do not follow from the printed model \
-to its printed digits.";
+inherit that (K(1,θ) 5.322 against 5.325). The printed-model control rows redo the computation on the printed \
+digits (the block from the printed Eq 6-40 and Eq 6-38, the tracker on the printed Eq 8-2 and Eq 8-8): where they \
+too miss, the printed result does not follow from the printed model to its printed digits.";
 
 /// The assessment of a Chapter 7 or 8 item, if it has one.
 pub fn assess(ctx: &Context, entry: &PublishedEntry) -> Option<Assessment> {
@@ -100,7 +100,9 @@ fn eq_8_2(ctx: &Context, entry: &PublishedEntry) -> Assessment {
             ))
             .evidence(Evidence::Fitted),
     )
+    .with_evidence(Evidence::PrintedArithmetic, longitudinal_control(ctx, entry))
     .deviation(LONGITUDINAL_FROM_CHAIN)
+    .note(longitudinal_control_note(ctx, entry))
     .note("Lateral turbulence terms by the Section 8.1 rule (lateral_model.lateral_turbulence_factor = −0.1, v column only, read from \"roughly one-tenth … of the opposite sign\" so that it reproduces the printed 0.0219, 3.893, 0.0490). The lateral A0 and B are Eq 8-1 read back (input echo); the longitudinal block (Eq 6-40, calibrated) and A1 are fitted.")
     .calibration(
         "lateral_model.lateral_turbulence_factor = −0.1",
@@ -140,7 +142,7 @@ fn eq_8_8(ctx: &Context, id: &str) -> Assessment {
                 "Q(int_psi,int_psi) from the printed Kff",
                 "1.5",
                 midpoint,
-                printed_kff.map_or_else(Tolerance::default, Tolerance::InputRounding),
+                printed_kff.map_or_else(Tolerance::default, Tolerance::PrintedInputs),
             )
             .into_iter()
             .collect(),
@@ -169,62 +171,119 @@ fn eq_8_9(ctx: &Context, entry: &PublishedEntry) -> Assessment {
     ))
 }
 
-/// Tables 8-1/8-2: every printed probability, with our Monte Carlo check.
+/// A success criterion of Chapter 8: (the name of its printed value, the
+/// equation, the events required, the events forbidden).
+type Criterion = (
+    &'static str,
+    &'static str,
+    &'static [&'static str],
+    &'static [&'static str],
+);
+
+/// Eq 8-11: the collision mission reaches RFP and enters no no-fly zone.
+const EQ_8_11: Criterion = ("P(success)", "Eq 8-11", &["RFP"], &["NF1", "NF2", "NF3"]);
+/// Eq 8-12: the sensing mission senses all four targets.
+const EQ_8_12: Criterion = ("P(success)", "Eq 8-12", &["S1", "S2", "S3", "S4"], &[]);
+/// Eq 8-13: the partial success, targets 1, 2 and 4.
+const EQ_8_13: Criterion = ("partial_success", "Eq 8-13", &["S1", "S2", "S4"], &[]);
+
+/// Tables 8-1/8-2: every printed probability, with our Monte Carlo check
+/// and the printed table's own arithmetic and structure.
 fn probability_table(ctx: &Context, ids: &EvaluationIds, mc: &MonteCarloIds) -> Assessment {
     let id = ids.probabilities.id();
+    let criterion = if ids
+        .probabilities
+        .is(evaluation::COLLISION.probabilities.id())
+    {
+        EQ_8_11
+    } else {
+        EQ_8_12
+    };
+    let comparisons = ctx.compare_table(
+        id,
+        ids.probabilities,
+        &[("probability", "probability")],
+        &[("value", "algorithm_7_2")],
+        Tolerance::default(),
+    );
+    let structure = structure_note(&comparisons);
+    let printed = ctx.published(id);
     Assessment::new(&[id, mc.table.id(), ids.screening.id()])
-        .with(ctx.compare_table(
-            id,
-            ids.probabilities,
-            &[("probability", "probability")],
-            &[("value", "algorithm_7_2")],
-            Tolerance::default(),
-        ))
+        .with(comparisons)
+        .with_evidence(
+            Evidence::PrintedArithmetic,
+            printed_success(ctx, id, printed, criterion, |name| {
+                printed.and_then(|e| printed_cell(e, name, "value"))
+            }),
+        )
         .deviation(RECONSTRUCTED_MISSIONS)
         .note(monte_carlo_note(ctx, mc))
-        .note(printed_coherence_note(ctx.published(id)))
+        .note(printed_coherence_note(printed))
+        .note(structure)
+}
+
+/// The success of `criterion` by the chain rule and inclusion–exclusion on
+/// the printed conditionals of table `tree`, against the printed value that
+/// `printed_value(name)` finds (item `… from the printed conditionals (Eq 8-1x)`).
+fn printed_success<'e>(
+    ctx: &Context,
+    entry: &str,
+    tree: Option<&PublishedEntry>,
+    (name, equation, required, forbidden): Criterion,
+    printed_value: impl Fn(&str) -> Option<&'e str>,
+) -> Vec<Comparison> {
+    let Some((value, range)) = tree
+        .and_then(PrintedTree::read)
+        .and_then(|t| t.success(required, forbidden))
+    else {
+        return Vec::new();
+    };
+    let Some(text) = printed_value(name) else {
+        return Vec::new();
+    };
+    ctx.compare(
+        entry,
+        &format!("{name} from the printed conditionals ({equation})"),
+        text,
+        Some(value),
+        Tolerance::PrintedInputs(range),
+    )
+    .into_iter()
+    .collect()
+}
+
+/// The printed table's structural zeros (exclusive or unreachable events)
+/// against ours.
+fn structure_note(comparisons: &[Comparison]) -> String {
+    let zeros: Vec<&Comparison> = comparisons
+        .iter()
+        .filter(|c| c.printed.value == 0.0)
+        .collect();
+    let ours: Vec<String> = zeros
+        .iter()
+        .filter(|c| c.ours.abs() >= 5e-5)
+        .map(|c| format!("{} = {}", c.item.trim_end_matches(": value"), short(c.ours)))
+        .collect();
+    format!(
+        "Structure: the printed table has {} probabilities printed 0.0000 (events it makes exclusive or unreachable); ours \
+agrees on {} of them{}.",
+        zeros.len(),
+        zeros.len() - ours.len(),
+        if ours.is_empty() {
+            String::new()
+        } else {
+            format!(" and differs on {}", ours.join(", "))
+        }
+    )
 }
 
 /// The law of total probability over the printed conditionals: P(∩S) by
 /// the chain rule from the printed values, then every atom by
 /// inclusion–exclusion (the printed 0.0000 count as 0).
 fn printed_atoms(entry: &PublishedEntry) -> Option<TotalProbabilityCheck> {
-    let (label, value) = (
-        entry.column("probability").ok()?,
-        entry.column("value").ok()?,
-    );
-    let printed: BTreeMap<&str, f64> = entry
-        .rows
-        .iter()
-        .filter_map(|r| {
-            Some((
-                r.get(label)?.as_deref()?,
-                r.get(value)?.as_deref()?.parse().ok()?,
-            ))
-        })
-        .collect();
-    let events: Vec<String> = printed
-        .keys()
-        .filter_map(|l| l.strip_prefix("P(")?.strip_suffix(')'))
-        .filter(|e| !e.contains('|') && !e.contains("success"))
-        .map(String::from)
-        .collect();
-    let mut ordered: Vec<(usize, String)> = events
-        .into_iter()
-        .filter_map(|e| {
-            let row = entry.rows.iter().position(|r| {
-                r.get(label).and_then(|c| c.as_deref()) == Some(probability_label(&e, &[]).as_str())
-            })?;
-            Some((row, e))
-        })
-        .collect();
-    ordered.sort();
-    let events: Vec<String> = ordered.into_iter().map(|(_, e)| e).collect();
-    Some(chain_rule_atoms(events.len(), |k, given| {
-        let names: Vec<String> = given.iter().rev().map(|&g| events[g].clone()).collect();
-        printed
-            .get(probability_label(&events[k], &names).as_str())
-            .copied()
+    let tree = PrintedTree::read(entry)?;
+    Some(chain_rule_atoms(tree.events.len(), |k, given| {
+        tree.conditional(k, given).map(|p| p.value)
     }))
 }
 
@@ -308,8 +367,15 @@ fn prose_8_collision(ctx: &Context, id: &str) -> Assessment {
 fn prose_8_sensing(ctx: &Context, id: &str) -> Assessment {
     let ids = &evaluation::SENSING;
     let partial = ProbabilityRow::find(&ctx.rows(&ids.probabilities), "P(partial success)");
+    let printed = ctx.published(id);
     Assessment::new(&[ids.probabilities.id(), ids.screening.id()])
         .with(ctx.compare_values(id, &[("partial_success", partial)], Tolerance::default()))
+        .with_evidence(
+            Evidence::PrintedArithmetic,
+            printed_success(ctx, id, ctx.published(ids.probabilities.id()), EQ_8_13, |name| {
+                Some(printed?.values.get(name)?.printed.as_str())
+            }),
+        )
         .deviation(RECONSTRUCTED_MISSIONS)
         .note("The four targets, the roll bounds ±0.2 rad (±11.5°) and the lateral bounds of targets 3 (−93…−83 m) and 4 (−10…+10 m) are inputs of data/missions/sensing.yaml taken from this text. Eq 8-13's partial success is computed by the same chain rule, P(S4 | S2 ∩ S1)·P(S2 | S1)·P(S1).")
 }
@@ -592,6 +658,98 @@ fn control_note(ctx: &Context, entry: &PublishedEntry) -> String {
         control.len(),
         worst.map_or("–".into(), |c| format!("{:.3} %", 100.0 * c.relative_difference)),
         worst.map_or("–", |c| c.item.as_str()),
+    )
+}
+
+/// The sources of the Eq 8-2 longitudinal control: the printed Eq 6-40
+/// (E6.1 applied) and the printed Eq 6-38 linearized at the printed Eq 6-39
+/// intensity, each named as its comparisons are.
+fn longitudinal_sources(ctx: &Context) -> Vec<(&'static str, LongitudinalRanges)> {
+    let eq_6_40 = ctx
+        .published("eq_6_40")
+        .and_then(|e| printed_linear_model(e, |item, text| corrected_text(ctx, &e.id, item, text)));
+    let i0 = ctx
+        .published("eq_6_39")
+        .and_then(|e| Printed::parse(&e.values.get("nominal_intensity_pct")?.printed));
+    let eq_6_38 = ctx
+        .published("eq_6_38")
+        .zip(i0)
+        .and_then(|(e, i0)| linearized_printed_quadratic(e, i0.value));
+    [
+        ("from the printed Eq 6-40", eq_6_40),
+        ("from the printed Eq 6-38", eq_6_38),
+    ]
+    .into_iter()
+    .filter_map(|(name, r)| Some((name, r?)))
+    .collect()
+}
+
+/// Eq 8-2's longitudinal A0, A1 and elevator column against the ranges the
+/// printed Eq 6-40 and Eq 6-38 digits allow (named `… from the printed Eq 6-4x`).
+fn longitudinal_control(ctx: &Context, entry: &PublishedEntry) -> Vec<Comparison> {
+    let states = mavpc_numerics::control::LONGITUDINAL_STATES;
+    let index = |s: &str| entry.states.iter().position(|x| x == s);
+    let elevator = [entry.inputs.first().map_or("", String::as_str)];
+    let mut out = Vec::new();
+    for (source, ranges) in longitudinal_sources(ctx) {
+        for symbol in ["A0", "A1", "B"] {
+            let columns: &[&str] = if symbol == "B" { &elevator } else { &states };
+            for (row, column) in states
+                .iter()
+                .flat_map(|r| columns.iter().map(move |c| (*r, *c)))
+            {
+                let printed_column = if symbol == "B" {
+                    Some(0)
+                } else {
+                    index(column)
+                };
+                let text = index(row)
+                    .zip(printed_column)
+                    .and_then(|(i, j)| entry.matrices.get(symbol)?.get(i)?.get(j));
+                let (Some(text), Some(range)) = (text, ranges.get(symbol, row, column)) else {
+                    continue;
+                };
+                out.extend(ctx.compare(
+                    &entry.id,
+                    &format!("{symbol}({row},{column}) {source}"),
+                    text,
+                    Some(0.5 * (range.lo + range.hi)),
+                    Tolerance::PrintedInputs(range),
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// How much of Eq 8-2's longitudinal block the printed Eq 6-40 and Eq 6-38 give.
+fn longitudinal_control_note(ctx: &Context, entry: &PublishedEntry) -> String {
+    let control = longitudinal_control(ctx, entry);
+    let count = |source: &str| {
+        let of: Vec<&Comparison> = control
+            .iter()
+            .filter(|c| c.item.ends_with(source))
+            .collect();
+        let misses: Vec<&str> = of
+            .iter()
+            .filter(|c| !c.within)
+            .filter_map(|c| c.item.split(' ').next())
+            .collect();
+        format!(
+            "{} of {}{}",
+            of.len() - misses.len(),
+            of.len(),
+            if misses.is_empty() {
+                String::new()
+            } else {
+                format!(" (not: {})", misses.join(", "))
+            }
+        )
+    };
+    format!(
+        "Printed-model control of the longitudinal block (A0, A1 and the elevator column): the printed Eq 6-40 (B(q, δe) with E6.1) gives {} entries of Eq 8-2 within its rounding; the printed Eq 6-38, linearized at the printed 3.5 % of Eq 6-39, {} within the range its rounding allows. Where the printed equations agree with each other and ours does not, the difference is our drift (Table 4-13), not the publication's.",
+        count("Eq 6-40"),
+        count("Eq 6-38"),
     )
 }
 
