@@ -12,7 +12,7 @@ use mavpc_engine::{
 };
 use mavpc_numerics::linsys::{eigen, Complex};
 use mavpc_steps_pc::pc_convergence::{COEFFICIENT_ENERGY, CONVERGENCE, MODAL_ORDER_PROFILE};
-use mavpc_steps_pc::pc_expand::{ConventionIds, AS_PUBLISHED, STANDARD};
+use mavpc_steps_pc::pc_expand::{ConventionIds, AS_PUBLISHED, CLEAN_SHIFT, STANDARD};
 use mavpc_steps_pc::pc_monte_carlo::{PC_MONTE_CARLO, PC_MONTE_CARLO_BY_ORDER};
 use mavpc_steps_pc::pc_simulate::{EXAMPLE_ENVELOPES, EXAMPLE_SIMULATION, WIDE_DISTRIBUTION_MODES};
 use std::collections::BTreeMap;
@@ -417,6 +417,34 @@ fn as_published_variant_meets_the_notes_tolerances_and_the_standard_does_not() {
     // The standard expansion misses: phugoid magnitudes by tens of %.
     let (std_mag, _, std_alpha) = deviation_from_publication(&STANDARD, 1);
     assert!(std_mag > 0.3 && std_alpha > 10.0, "{std_mag} {std_alpha}");
+}
+
+#[test]
+fn the_unfitted_clean_shift_reading_lies_between_the_standard_and_the_fit() {
+    // Analysis notes §1 (printed Eq 6-40): the clean shift (m = 3.5, s = 1/√2)
+    // misses by ≤ 1.6 % (SP magnitudes), ≤ 1.8° (SP phases), ≤ 6.9 % (PH
+    // magnitudes), ≤ 0.25° (PH u, q phases) and 4.4° (PH α phase).
+    let (sp_mag, sp_phase, sp_alpha) = deviation_from_publication(&CLEAN_SHIFT, 0);
+    assert!(
+        sp_mag < 0.017 && sp_phase < 1.9 && sp_alpha < 1.9,
+        "{sp_mag} {sp_phase} {sp_alpha}"
+    );
+    let (ph_mag, ph_phase, ph_alpha) = deviation_from_publication(&CLEAN_SHIFT, 1);
+    assert!(
+        ph_mag < 0.07 && ph_phase < 0.3 && ph_alpha < 4.5,
+        "{ph_mag} {ph_phase} {ph_alpha}"
+    );
+    // Its nodes are 3.5 + 3.5 + x/√2 at the He_6 roots x: 4.65 … 9.35 %.
+    let modes = Csv::read(CLEAN_SHIFT.modes.id());
+    let nodes: Vec<f64> = modes
+        .rows_where("system", "expanded")
+        .into_iter()
+        .filter(|&r| modes.text(r, "cluster") == "short_period")
+        .map(|r| modes.num(r, "effective_intensity_pct"))
+        .collect();
+    for (node, x) in nodes.iter().zip(he6_roots()) {
+        assert!((node - (7.0 + x / 2f64.sqrt())).abs() < 1e-9, "{node} {x}");
+    }
 }
 
 #[test]

@@ -52,6 +52,11 @@ mavpc_engine::step_params! {
         best_fit_mean_pct: f64 = 3.681, unit "%";
         /// σ of Ĩ in the best-fit variant: calibrated like best_fit_mean_pct, not derived.
         best_fit_std_pct: f64 = 0.6735, unit "%";
+        /// Also write Tables 6-1…6-5 and the mode list of the clean-shift reading
+        /// (ch6_*_clean_shift: Ĩ centred at the mean intensity with σ/√2, nothing
+        /// fitted) beside the as-published variant; tables only. Ignored when
+        /// `as_published` is itself `clean_shift`.
+        clean_shift: bool = true, unit "";
         /// Trim speed U0 for α = w/U0 (the tunnel speed of Sec 4.2.2).
         u0_m_s: f64 = 13.0, unit "m/s";
         /// Lower end of the parametric eigenvalue loci under Fig 6-13 (the Chapter 6
@@ -115,14 +120,6 @@ pub struct ConventionIds {
 }
 
 impl ConventionIds {
-    /// The tables of the expansion in `convention`.
-    pub fn of(convention: Convention) -> &'static Self {
-        match convention {
-            Convention::Standard => &STANDARD,
-            Convention::BestFit | Convention::CleanShift => &AS_PUBLISHED,
-        }
-    }
-
     /// The table of `cluster` with phases or magnitudes.
     pub fn mode_shape(&self, cluster: usize, phases: bool) -> TableId {
         let i = MODE_SHAPE_TABLES
@@ -157,6 +154,19 @@ pub const AS_PUBLISHED: ConventionIds = ConventionIds {
     modes: TableId::new("ch6_pc_modes_as_published"),
 };
 
+/// The clean-shift reading's tables (nothing fitted), written beside the
+/// as-published variant.
+pub const CLEAN_SHIFT: ConventionIds = ConventionIds {
+    mode_shapes: [
+        TableId::new("ch6_table_6_1_clean_shift"),
+        TableId::new("ch6_table_6_2_clean_shift"),
+        TableId::new("ch6_table_6_3_clean_shift"),
+        TableId::new("ch6_table_6_4_clean_shift"),
+    ],
+    theta_phases: TableId::new("ch6_table_6_5_clean_shift"),
+    modes: TableId::new("ch6_pc_modes_clean_shift"),
+};
+
 /// The input slot that takes the Eq 6-40 model.
 pub const MODEL_INPUT: &str = "model";
 
@@ -185,7 +195,7 @@ fn settings(p: &PcExpandParams) -> ExpansionSettings {
 impl Step for PcExpand {
     type Params = PcExpandParams;
     const KIND: &'static str = "pc_expand";
-    const VERSION: u32 = 2;
+    const VERSION: u32 = 3;
     const SUMMARY: &'static str =
         "PC expansion of Eq 6-40 (Sec 6.5.2-6.5.3): modes, Tables 6-1…6-5, Fig 6-13, standard and as-published";
 
@@ -199,9 +209,13 @@ impl Step for PcExpand {
     fn outputs(p: &PcExpandParams) -> Vec<OutputSpec> {
         let mut out = vec![EXPANSION
             .output("the model, the settings and the standard and as-published expanded systems")];
-        let conventions =
-            std::iter::once(Convention::Standard).chain(settings(p).as_published_convention());
-        out.extend(conventions.flat_map(convention_outputs));
+        out.extend(convention_outputs(&STANDARD, "standard expansion"));
+        if settings(p).as_published_convention().is_some() {
+            out.extend(convention_outputs(&AS_PUBLISHED, "as-published variant"));
+        }
+        if wants_clean_shift(p) {
+            out.extend(convention_outputs(&CLEAN_SHIFT, "clean-shift reading"));
+        }
         out.push(
             FIG_6_13
                 .output("expanded eigenvalues over the parametric loci, short period and phugoid"),
@@ -221,10 +235,20 @@ impl Step for PcExpand {
         let expansion = expand_model(p, model)?;
         let mut out = Outputs::new();
         let mut clustered = Vec::new();
-        for conv in expansion.conventions() {
+        for (conv, ids) in expansion.conventions().zip([&STANDARD, &AS_PUBLISHED]) {
             let clusters = longitudinal_clusters(&expansion.model, &conv.system)?;
-            publish_tables(&mut out, &expansion, conv, &clusters, &p.table_6_5_modes)?;
+            publish_tables(&mut out, ids, (&expansion, conv), &clusters, p)?;
             clustered.push((conv, clusters));
+        }
+        if wants_clean_shift(p) {
+            let conv = expand(
+                p,
+                &expansion.settings,
+                &expansion.model,
+                Convention::CleanShift,
+            )?;
+            let clusters = longitudinal_clusters(&expansion.model, &conv.system)?;
+            publish_tables(&mut out, &CLEAN_SHIFT, (&expansion, &conv), &clusters, p)?;
         }
         for (k, id) in [FIG_6_13, FIG_6_13_AS_PUBLISHED].into_iter().enumerate() {
             if let Some(one) = clustered.get(k) {
@@ -237,13 +261,13 @@ impl Step for PcExpand {
     }
 }
 
-/// The tables of the expansion in `convention`.
-fn convention_outputs(convention: Convention) -> Vec<OutputSpec> {
-    let ids = ConventionIds::of(convention);
-    let which = match convention {
-        Convention::Standard => "standard expansion",
-        Convention::BestFit | Convention::CleanShift => "as-published variant",
-    };
+/// Whether the clean-shift tables are written beside the as-published ones.
+fn wants_clean_shift(p: &PcExpandParams) -> bool {
+    p.clean_shift && settings(p).as_published_convention() != Some(Convention::CleanShift)
+}
+
+/// The tables `ids` of one expansion (`which`, for their descriptions).
+fn convention_outputs(ids: &ConventionIds, which: &str) -> Vec<OutputSpec> {
     let mut out: Vec<OutputSpec> = ids
         .mode_shapes
         .iter()
@@ -264,17 +288,11 @@ fn convention_outputs(convention: Convention) -> Vec<OutputSpec> {
 fn expand_model(p: &PcExpandParams, model: ModelArtifact) -> anyhow::Result<PcExpansion> {
     longitudinal_indices(&model)?;
     let settings = settings(p);
-    let expand = |convention| {
-        settings.expansion(
-            &model.model,
-            convention,
-            p.intensity_std_pct,
-            p.order,
-            p.normalization,
-        )
-    };
-    let standard = expand(Convention::Standard)?;
-    let as_published = settings.as_published_convention().map(expand).transpose()?;
+    let standard = expand(p, &settings, &model, Convention::Standard)?;
+    let as_published = settings
+        .as_published_convention()
+        .map(|c| expand(p, &settings, &model, c))
+        .transpose()?;
     Ok(PcExpansion {
         model,
         settings,
@@ -284,15 +302,31 @@ fn expand_model(p: &PcExpandParams, model: ModelArtifact) -> anyhow::Result<PcEx
     })
 }
 
-/// Tables 6-1…6-5 and the mode list of one expansion.
+/// The expansion of `model` in `convention` at the parameters' order, basis
+/// scaling and spread.
+fn expand(
+    p: &PcExpandParams,
+    settings: &ExpansionSettings,
+    model: &ModelArtifact,
+    convention: Convention,
+) -> anyhow::Result<ConventionExpansion> {
+    settings.expansion(
+        &model.model,
+        convention,
+        p.intensity_std_pct,
+        p.order,
+        p.normalization,
+    )
+}
+
+/// Tables 6-1…6-5 and the mode list (`ids`) of one expansion.
 fn publish_tables(
     out: &mut Outputs,
-    expansion: &PcExpansion,
-    conv: &ConventionExpansion,
+    ids: &ConventionIds,
+    (expansion, conv): (&PcExpansion, &ConventionExpansion),
     clusters: &ModalClusters,
-    table_6_5_modes: &[usize],
+    p: &PcExpandParams,
 ) -> anyhow::Result<()> {
-    let ids = ConventionIds::of(conv.convention);
     let notes = table_notes(expansion, conv);
     for (id, table) in ids.mode_shapes.iter().zip(MODE_SHAPE_TABLES) {
         out.table(
@@ -302,7 +336,7 @@ fn publish_tables(
     }
     out.table(
         ids.theta_phases,
-        theta_phase_table(expansion, conv, clusters, table_6_5_modes, &notes)?,
+        theta_phase_table(expansion, conv, clusters, &p.table_6_5_modes, &notes)?,
     );
     out.table(
         ids.modes,
@@ -320,17 +354,26 @@ fn table_notes(expansion: &PcExpansion, conv: &ConventionExpansion) -> Vec<Strin
             expanded-system columns are not reproduced by it; the as-published variant \
             (ch6_*_as_published) approximates them."
             .to_owned(),
-        _ => "As-published variant: an expansion centred near 7 % with σ ≈ 0.7 %, which \
+        Convention::BestFit => {
+            "As-published variant: an expansion centred near 7 % with σ ≈ 0.7 %, which \
             approximates the dissertation's expanded-system columns; no standard (separable) \
             expansion reproduces them exactly."
-            .to_owned(),
+                .to_owned()
+        }
+        Convention::CleanShift => {
+            "Clean-shift reading, nothing fitted: the stated mean 3.5 % taken \
+            as the mean of the deviation Ĩ (3.5 % counted twice) and the physicists' weight \
+            e^(−x²) read as the pdf (σ/√2). The report sets it beside the dissertation's \
+            expanded-system columns; no standard (separable) expansion reproduces them exactly."
+                .to_owned()
+        }
     });
     notes
 }
 
 /// Magnitude ratios and phase leads of u, α = w/U0 and q relative to θ from
 /// the components (u, w, q, θ) of a mode.
-fn shape(components: [Complex; 4], u0_m_s: f64) -> [(f64, f64); 3] {
+pub(crate) fn shape(components: [Complex; 4], u0_m_s: f64) -> [(f64, f64); 3] {
     let [u, w, q, theta] = components;
     [
         ratio_magnitude_phase(u, theta),
