@@ -2,21 +2,26 @@
 //! of the polynomial chaos expansion of Eq 6-40 are compared with ours.
 
 use crate::expansion::ExpansionSettings;
-use crate::modes::{ModeRow, PHUGOID, SHORT_PERIOD};
+use crate::modes::{ModeRow, CLUSTER_NAMES, PHUGOID, SHORT_PERIOD};
 use crate::pc_convergence::{ExpansionSize, CONVERGENCE, FIG_6_11, FIG_6_12, MODAL_ORDER_PROFILE};
-use crate::pc_expand::{AS_PUBLISHED, EXPANSION, FIG_6_13, MODE_SHAPE_TABLES, STANDARD};
+use crate::pc_expand::{
+    ModeShapeTable, AS_PUBLISHED, CLEAN_SHIFT, EXPANSION, FIG_6_13, MODE_SHAPE_TABLES, STANDARD,
+};
 use crate::pc_simulate::{
     EnvelopeRow, EXAMPLE_ENVELOPES, EXAMPLE_SIMULATION, FIG_6_14, FIG_6_15, FIG_6_16, FIG_6_17,
     FIG_6_18, FIG_6_19, FIG_6_20, FIG_6_21, WIDE_DISTRIBUTION_MODES,
 };
+use crate::printed_control::{deviation_with_frequency, parameterized_shapes, printed_eq_6_40};
 use mavpc_engine::TableId;
 use mavpc_published::PublishedEntry;
 use mavpc_render::tables::format_significant;
 use mavpc_report::assess::{
-    figure, nearest_branch_deg, printed_cell, short, worst_absolute, Assessment, Evidence,
+    figure, nearest_branch_deg, printed_cell, short, worst_absolute, Assessment, ClaimVerdict,
+    Evidence,
 };
-use mavpc_report::comparison::{Printed, Tolerance};
+use mavpc_report::comparison::{check, Printed, Tolerance};
 use mavpc_report::context::{Comparison, Context};
+use std::fmt::Write as _;
 
 /// The assessment of a Section 6.5 item (the polynomial chaos expansion of
 /// Eq 6-40), if it has one.
@@ -57,6 +62,21 @@ pub const MODAL_SCALE: &str = "A modal response starts from x(0) = Re v with v t
 expanded system; the text does not state how its modes were excited, so the amplitude is arbitrary and curves outside \
 the printed axes reflect that scale, not a different mode shape.";
 
+/// The printed values of `state` in the expanded-mode columns of published
+/// table `table` (our table's id): (mode number, value).
+fn printed_expanded(ctx: &Context, table: TableId, state: &str) -> Vec<(usize, f64)> {
+    let Some(p) = ctx.published(table.id()) else {
+        return Vec::new();
+    };
+    p.columns
+        .iter()
+        .filter_map(|c| {
+            let k = c.strip_prefix("expanded_mode_")?.parse().ok()?;
+            Some((k, Printed::parse(printed_cell(p, state, c)?)?.value))
+        })
+        .collect()
+}
+
 /// Published expanded-mode numbers paired with ours. The dissertation numbers
 /// modes in its eigen-solver's output order, ours by effective intensity; the
 /// pairing ranks the published modes by their printed |q/θ| (= |λ|, the modal
@@ -64,26 +84,7 @@ the printed axes reflect that scale, not a different mode shape.";
 /// increasing order. `magnitudes` is Table 6-1 or 6-3 (the printed table has
 /// our table's id).
 fn mode_pairs(ctx: &Context, magnitudes: TableId) -> Vec<(usize, usize)> {
-    let Some(p) = ctx.published(magnitudes.id()) else {
-        return Vec::new();
-    };
-    let Some(q) = p
-        .rows
-        .iter()
-        .find(|r| r.first().and_then(|c| c.as_deref()) == Some("q"))
-    else {
-        return Vec::new();
-    };
-    let mut modes: Vec<(usize, f64)> = p
-        .columns
-        .iter()
-        .enumerate()
-        .filter_map(|(j, c)| {
-            let k = c.strip_prefix("expanded_mode_")?.parse().ok()?;
-            let v = Printed::parse(q.get(j)?.as_deref()?)?.value;
-            Some((k, v))
-        })
-        .collect();
+    let mut modes = printed_expanded(ctx, magnitudes, "q");
     let first = modes.iter().map(|m| m.0).min().unwrap_or(1);
     modes.sort_by(|a, b| b.1.total_cmp(&a.1));
     modes
@@ -134,59 +135,326 @@ fn describe_as_published(s: Option<&ExpansionSettings>) -> String {
     }
 }
 
+/// The clean-shift reading of the settings: the mean of Ĩ and σ.
+fn describe_clean_shift(s: Option<&ExpansionSettings>) -> String {
+    match s {
+        Some(s) => format!(
+            "Ĩ centred at {} % with σ = {} %: the stated mean counted twice, and σ/√2, the physicists' weight e^(−x²) read \
+as the pdf",
+            short(s.intensity_mean_pct),
+            short(s.intensity_std_pct / 2f64.sqrt())
+        ),
+        None => "centred at 7 % with σ = 1/√2 %".into(),
+    }
+}
+
 /// Tables 6-1…6-4 (`table` indexes [`MODE_SHAPE_TABLES`]): the
-/// parameterized column against ours, the expanded columns against our
-/// standard expansion and the as-published variant.
+/// parameterized column against ours and the printed-model control; the
+/// expanded columns against our standard expansion, the unfitted clean-shift
+/// reading and the fitted as-published variant.
 fn mode_shapes(ctx: &Context, entry: &PublishedEntry, table: usize) -> Assessment {
     let kind = MODE_SHAPE_TABLES[table];
     let pairs = mode_pairs(ctx, STANDARD.mode_shape(kind.cluster, false));
     let c = compare_mode_shapes(ctx, entry, table, &pairs);
+    let control = parameterized_control(ctx, table);
     let settings = expansion_settings(ctx);
+    let s = settings.as_ref();
+    let count = |c: &[Comparison]| format!("{} of {}", accurate(kind, c), c.len());
     let reason = format!(
         "No standard (separable) Galerkin expansion of Eq 6-40 gives the printed expanded-system columns. Our standard \
-expansion ({}) differs from them by up to {}; the labelled as-published variant, {} (the 3.5 % counted twice and a spread \
-near the 1/√2 % of the physicists' Hermite weight), comes within {} ({} of {} values inside its stated accuracy). Even that \
-is not exact: in any separable expansion each mode is the parametric mode frozen at one real Gauss node, whereas solving \
-the printed modes for the intensity they represent gives different, complex intensities for their u and w columns, so the \
-published system was built in a way the text does not document.",
-        describe_standard(settings.as_ref()),
+expansion ({}) differs from them by up to {}. The clean-shift reading, nothing fitted ({}), comes within {} ({} values \
+inside the approximation accuracy below); the fitted as-published variant ({}; least squares on these tables) within {} \
+({}). Even that is not exact: in any separable expansion each mode is the parametric mode frozen at one real Gauss node, \
+whereas solving the printed modes for the intensity they represent gives different, complex intensities for their u and w \
+columns, so the published system was built in a way the text does not document.",
+        describe_standard(s),
         spread(kind.phases, &c.standard),
-        describe_as_published(settings.as_ref()),
+        describe_clean_shift(s),
+        spread(kind.phases, &c.clean_shift),
+        count(&c.clean_shift),
+        describe_as_published(s),
         spread(kind.phases, &c.variant),
-        c.variant.iter().filter(|c| c.within).count(),
-        c.variant.len(),
+        count(&c.variant),
     );
-    let own_spread = spread(kind.phases, &c.own);
-    let mut a = Assessment::new(&[
-        STANDARD.mode_shapes[table].id(),
-        AS_PUBLISHED.mode_shapes[table].id(),
-    ])
-    .not_reproducible(reason)
-    .note(format!(
-        "Parameterized column (Eq 6-40 at 3.5 %): {} of {} values round to the printed ones; the largest difference \
-is {own_spread}, from the Table 4-13 drift of the reconstructed data that our Eq 6-40 carries (see Eq 6-40).",
-        c.own.iter().filter(|c| c.within).count(),
-        c.own.len()
-    ))
-    .note(pairs_note(&pairs))
-    .note(
-        "Tolerances: the parameterized and standard columns half a unit of the last printed digit; the as-published \
-variant its accuracy as an approximation, 2 % (short-period magnitudes), 7 % (phugoid magnitudes), 2° (phases) and 5° \
-(phugoid α phase) — not a claim of reproduction.",
-    );
+    let mut ours = vec![STANDARD.mode_shapes[table].id()];
+    ours.extend(Some(CLEAN_SHIFT.mode_shapes[table].id()).filter(|t| ctx.table(*t).is_some()));
+    ours.push(AS_PUBLISHED.mode_shapes[table].id());
+    let mut a = Assessment::new(&ours)
+        .not_reproducible(reason)
+        .note(parameterized_note(kind.phases, &c.own, &control))
+        .note(pairs_note(&pairs))
+        .note(
+            "Tolerances: the parameterized, standard and clean-shift columns half a unit of the last printed digit; the \
+as-published variant its accuracy as an approximation, 2 % (short-period magnitudes), 7 % (phugoid magnitudes), 2° (phases) \
+and 5° (phugoid α phase) — not a claim of reproduction. The clean-shift reading is counted against the same accuracy.",
+        )
+        .note(CLEAN_SHIFT_EVIDENCE);
     if !kind.phases && kind.cluster == SHORT_PERIOD {
         a = a.note(
             "α = w/U0 with U0 = 13 m/s (Sec 4.2.2); the printed 0.9891 would need U0 ≈ 13.004 m/s, a sign of an \
 unrounded speed behind the printed tables.",
         );
     }
-    a = with_best_fit_calibration(a, settings.as_ref());
+    a = with_best_fit_calibration(a, s);
     if table == 0 {
-        a = with_shift_finding(a, settings.as_ref());
+        a = with_printed_intensities(ctx, a.note(all_controls_note(ctx)));
     }
     a.with(c.own)
+        .with_evidence(Evidence::PrintedArithmetic, control)
         .with(c.standard)
+        .with(c.clean_shift)
         .with_evidence(Evidence::Fitted, c.variant)
+}
+
+/// Why the clean-shift comparisons are independent evidence.
+const CLEAN_SHIFT_EVIDENCE: &str = "Evidence class of the clean-shift reading: independent. No number of Tables 6-1…6-4 \
+enters it and nothing in it is calibrated: its two choices are the readings the text itself invites (the mean 3.5 % of Sec \
+6.5.7 fed into Eq 6-40, whose Ĩ is already the deviation from 3.5 %; the physicists' Hermite weight e^(−x²) taken as the \
+pdf). It was picked out of the four such readings (centre 3.5 % or 7 %, σ 1 % or 1/√2 %) as the one nearest the printed \
+tables, so its closeness supports the shift diagnosis without being a reproduction, and it is compared at the half-unit \
+rule like the standard expansion.";
+
+/// The as-published variant's accuracy as an approximation, for a value of
+/// `state` in a table of `kind`.
+fn approximation_accuracy(kind: ModeShapeTable, state: &str) -> Tolerance {
+    match (kind.phases, kind.cluster == PHUGOID) {
+        (false, false) => Tolerance::Relative(0.02),
+        (false, true) => Tolerance::Relative(0.07),
+        (true, true) if state == "alpha" => Tolerance::Absolute(5.0),
+        (true, _) => Tolerance::Absolute(2.0),
+    }
+}
+
+/// How many of `c` lie within the approximation accuracy.
+fn accurate(kind: ModeShapeTable, c: &[Comparison]) -> usize {
+    c.iter()
+        .filter(|c| {
+            let state = c.item.split(':').next().unwrap_or("");
+            check(&c.printed, c.ours, approximation_accuracy(kind, state)).within
+        })
+        .count()
+}
+
+/// The parameterized column: ours and the printed-model control, and what
+/// a miss of each means.
+fn parameterized_note(phases: bool, own: &[Comparison], control: &[Comparison]) -> String {
+    let state = |c: &Comparison| c.item.split(':').next().unwrap_or("").to_owned();
+    let misses =
+        |c: &[Comparison]| -> Vec<String> { c.iter().filter(|c| !c.within).map(state).collect() };
+    let (ours, printed) = (misses(own), misses(control));
+    let of = |a: &[String], in_b: bool, b: &[String]| -> String {
+        let v: Vec<&str> = a
+            .iter()
+            .filter(|s| b.contains(s) == in_b)
+            .map(String::as_str)
+            .collect();
+        v.join(", ")
+    };
+    let mut text = format!(
+        "Parameterized column (Eq 6-40 at 3.5 %): ours {} of {} values round to the printed ones (largest difference {}); \
+the printed-model control, the same mode of the printed Eq 6-40, {} of {}.",
+        own.len() - ours.len(),
+        own.len(),
+        spread(phases, own),
+        control.len() - printed.len(),
+        control.len(),
+    );
+    let readings = [
+        (
+            "Missed by both",
+            of(&ours, true, &printed),
+            "the printed table does not follow from the printed Eq 6-40 to its digits, so that miss is not our drift",
+        ),
+        (
+            "Missed by ours alone",
+            of(&ours, false, &printed),
+            "the Table 4-13 drift of the reconstructed data that our Eq 6-40 carries (see Eq 6-40)",
+        ),
+        (
+            "Missed by the control alone",
+            of(&printed, false, &ours),
+            "ours rounds to the printed digits although the printed Eq 6-40 does not",
+        ),
+    ];
+    for (label, states, meaning) in readings.iter().filter(|r| !r.1.is_empty()) {
+        let _ = write!(text, " {label} ({states}): {meaning}.");
+    }
+    text
+}
+
+/// The U0 of our α = w/U0 (pc_expand's trim speed).
+fn trim_speed(ctx: &Context) -> Option<f64> {
+    ctx.decode(&EXPANSION).map(|e| e.u0_m_s)
+}
+
+/// The parameterized column of Table 6-1…6-4 (`table`) computed from the
+/// printed Eq 6-40 at Ĩ = 0, against the printed column (items `… (printed-model control)`).
+fn parameterized_control(ctx: &Context, table: usize) -> Vec<Comparison> {
+    let kind = MODE_SHAPE_TABLES[table];
+    let id = STANDARD.mode_shapes[table].id();
+    let model = ctx.published("eq_6_40").and_then(printed_eq_6_40);
+    let shapes = model
+        .zip(trim_speed(ctx))
+        .and_then(|(m, u0)| parameterized_shapes(&m[0], u0));
+    let (Some(entry), Some(shapes)) = (ctx.published(id), shapes) else {
+        return Vec::new();
+    };
+    let column = entry.columns.get(1).cloned().unwrap_or_default();
+    ["u", "alpha", "q"]
+        .iter()
+        .zip(shapes[kind.cluster])
+        .filter_map(|(state, (magnitude, phase))| {
+            let text = printed_cell(entry, state, &column)?;
+            let ours = if kind.phases {
+                nearest_branch_deg(Some(phase), text)
+            } else {
+                Some(magnitude)
+            };
+            ctx.compare(
+                id,
+                &format!("{state}: parameterized (printed-model control)"),
+                text,
+                ours,
+                Tolerance::default(),
+            )
+        })
+        .collect()
+}
+
+/// The control over all four tables, for Table 6-1.
+fn all_controls_note(ctx: &Context) -> String {
+    let mut within = 0;
+    let mut misses = Vec::new();
+    let mut total = 0;
+    for t in 0..MODE_SHAPE_TABLES.len() {
+        for c in parameterized_control(ctx, t) {
+            total += 1;
+            if c.within {
+                within += 1;
+                continue;
+            }
+            misses.push(format!(
+                "Table 6-{} {} {} (printed {})",
+                t + 1,
+                c.item.split(':').next().unwrap_or(""),
+                format_significant(c.ours, 5),
+                c.printed.text
+            ));
+        }
+    }
+    format!(
+        "Printed-model control over Tables 6-1…6-4: the parameterized modes of the printed Eq 6-40 round to the printed \
+digits for {within} of {total} entries; the others are {}.",
+        misses.join(", ")
+    )
+}
+
+/// The intensities (%) the printed expanded columns represent: per cluster
+/// (short period, phugoid), the intensity at which the printed Eq 6-40 has the
+/// printed |q/θ| of each mode as its modal frequency, about the printed
+/// linearization point of Eq 6-39.
+fn printed_intensities(ctx: &Context) -> Option<[Vec<f64>; 2]> {
+    let model = printed_eq_6_40(ctx.published("eq_6_40")?)?;
+    let i0 = Printed::parse(
+        &ctx.published("eq_6_39")?
+            .values
+            .get("nominal_intensity_pct")?
+            .printed,
+    )?
+    .value;
+    let cluster = |c: usize| -> Option<Vec<f64>> {
+        let mut v: Vec<f64> = printed_expanded(ctx, STANDARD.mode_shape(c, false), "q")
+            .iter()
+            .map(|(_, f)| deviation_with_frequency(&model, c, *f, -i0).map(|d| i0 + d))
+            .collect::<Option<_>>()?;
+        v.sort_by(f64::total_cmp);
+        (!v.is_empty()).then_some(v)
+    };
+    Some([cluster(SHORT_PERIOD)?, cluster(PHUGOID)?])
+}
+
+/// The intensities of our standard expansion's modes and their Gauss nodes,
+/// per cluster, in increasing order.
+fn standard_nodes(ctx: &Context) -> [Vec<(f64, f64)>; 2] {
+    let modes = expanded_modes(ctx, &STANDARD.modes);
+    [SHORT_PERIOD, PHUGOID].map(|c| {
+        let mut v: Vec<(f64, f64)> = modes
+            .iter()
+            .filter(|m| m.cluster == CLUSTER_NAMES[c])
+            .filter_map(|m| Some((m.effective_germ?, m.effective_intensity_pct?)))
+            .collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        v
+    })
+}
+
+/// Span, centre and node scale of intensities placed at Gauss nodes: the
+/// least-squares line I = centre + scale·x over the (node x, intensity) pairs.
+fn node_fit(pairs: &[(f64, f64)]) -> String {
+    let n = pairs.len() as f64;
+    let (mx, mi) = pairs
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (x, i)| (a + x / n, b + i / n));
+    let sxx: f64 = pairs.iter().map(|(x, _)| (x - mx).powi(2)).sum();
+    let sxi: f64 = pairs.iter().map(|(x, i)| (x - mx) * (i - mi)).sum();
+    let scale = sxi / sxx;
+    let intensities: Vec<f64> = pairs.iter().map(|p| p.1).collect();
+    format!(
+        "{} % (centre {} %, node scale {} %)",
+        span(&intensities),
+        format_significant(mi - scale * mx, 3),
+        format_significant(scale, 2)
+    )
+}
+
+/// The claim that Tables 6-1…6-4 describe I ~ N(3.5 %, 1 %), decided by the
+/// intensities their printed |q/θ| imply through the printed Eq 6-40, and the
+/// front-page finding it supports.
+fn with_printed_intensities(ctx: &Context, a: Assessment) -> Assessment {
+    let (Some(printed), nodes) = (printed_intensities(ctx), standard_nodes(ctx)) else {
+        return a;
+    };
+    let paired: Vec<(f64, f64)> = (0..2)
+        .flat_map(|c| {
+            nodes[c]
+                .iter()
+                .zip(&printed[c])
+                .map(|((x, _), i)| (*x, *i))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let standard: Vec<(f64, f64)> = nodes.iter().flatten().copied().collect();
+    if paired.len() != standard.len() || paired.is_empty() {
+        return a;
+    }
+    let centre = |p: &[(f64, f64)]| p.iter().map(|q| q.1).sum::<f64>() / p.len() as f64;
+    let shift = centre(&paired) - centre(&standard);
+    let verdict = if shift.abs() > 1.0 {
+        ClaimVerdict::NotSupported
+    } else {
+        ClaimVerdict::Supported
+    };
+    let implied = node_fit(&paired);
+    a.claim(
+        "the expanded system of Tables 6-1…6-4 is that of I ~ N(3.5 %, 1 %) about the linearization point 3.5 % (Sec 6.4.1, 6.5.7; read as: its modes centred within 1 % of 3.5 %)",
+        verdict,
+        format!(
+            "Each printed |q/θ| (Tables 6-1, 6-3) is the modal frequency |λ| of its mode; inverted through the printed Eq 6-40 \
+it places the short-period modes at {} % and the phugoid modes at {} %: together {implied}, against {} for I ~ N(3.5 %, 1 %) \
+(our standard expansion's nodes). Nothing is fitted.",
+            span(&printed[0]),
+            span(&printed[1]),
+            node_fit(&standard),
+        ),
+        Evidence::PrintedArithmetic,
+    )
+    .finding(
+        format!(
+            "The printed expanded-system columns of Tables 6-1…6-4 (and Figs 6-13…6-21) are not those of I ~ N(3.5 %, 1 %): their printed |q/θ|, inverted through the printed Eq 6-40, place the modes at {implied}, where the stated distribution puts them at {} — the 3.5 % counted twice.",
+            node_fit(&standard)
+        ),
+        "Every Section 6.5 statistic describes a vehicle at about twice the stated mean turbulence; ours are given for the stated distribution, with the unfitted clean-shift reading and the fitted variant beside them for comparison only.",
+    )
 }
 
 /// The as-published variant's centre and spread are least-squares fits to
@@ -205,26 +473,14 @@ fn with_best_fit_calibration(a: Assessment, s: Option<&ExpansionSettings>) -> As
     )
 }
 
-/// The finding the shifted intensity supports, on the front page.
-fn with_shift_finding(a: Assessment, s: Option<&ExpansionSettings>) -> Assessment {
-    let Some(s) = s else {
-        return a;
-    };
-    a.finding(
-        format!(
-            "The printed expanded-system columns of Tables 6-1…6-4 (and Figs 6-13…6-21) are not those of I ~ N(3.5 %, 1 %): no standard expansion gives them, and they sit where an intensity centred near {} % lies (3.5 % counted twice).",
-            short(s.intensity_mean_pct + s.best_fit_mean_pct)
-        ),
-        "Every Section 6.5 statistic describes a vehicle at about twice the stated mean turbulence; ours are given for the stated distribution, with the fitted variant beside them for comparison only.",
-    )
-}
-
 /// One printed mode-shape table against ours.
 struct ModeShapeComparisons {
     /// The parameterized column.
     own: Vec<Comparison>,
     /// The expanded columns against our standard expansion.
     standard: Vec<Comparison>,
+    /// The expanded columns against the clean-shift reading.
+    clean_shift: Vec<Comparison>,
     /// The expanded columns against the as-published variant.
     variant: Vec<Comparison>,
 }
@@ -239,27 +495,23 @@ fn compare_mode_shapes(
 ) -> ModeShapeComparisons {
     let id = entry.id.as_str();
     let kind = MODE_SHAPE_TABLES[table];
-    let (phases, phugoid) = (kind.phases, kind.cluster == PHUGOID);
-    let suffix = if phases { "_deg" } else { "" };
+    let suffix = if kind.phases { "_deg" } else { "" };
     let parameterized = entry.columns.get(1).cloned().unwrap_or_default();
     let value = |ours: TableId, state: &str, column: &str, printed: &str| {
         let v = ctx.cell(ours, "state", state, column);
-        if phases {
+        if kind.phases {
             nearest_branch_deg(v, printed)
         } else {
             v
         }
     };
-    // The accuracy of the best-fit variant (magnitudes, phases, phugoid α phase).
-    let variant_tolerance = |state: &str| match (phases, phugoid) {
-        (false, false) => Tolerance::Relative(0.02),
-        (false, true) => Tolerance::Relative(0.07),
-        (true, true) if state == "alpha" => Tolerance::Absolute(5.0),
-        (true, _) => Tolerance::Absolute(2.0),
-    };
-    let (standard_table, variant_table) =
-        (STANDARD.mode_shapes[table], AS_PUBLISHED.mode_shapes[table]);
-    let (mut own, mut standard, mut variant) = (Vec::new(), Vec::new(), Vec::new());
+    let expansions = [
+        (STANDARD.mode_shapes[table], "standard"),
+        (CLEAN_SHIFT.mode_shapes[table], "clean shift"),
+        (AS_PUBLISHED.mode_shapes[table], "as-published variant"),
+    ];
+    let mut own = Vec::new();
+    let mut expanded: [Vec<Comparison>; 3] = Default::default();
     for row in &entry.rows {
         let Some(state) = row.first().and_then(|c| c.as_deref()) else {
             continue;
@@ -269,7 +521,7 @@ fn compare_mode_shapes(
                 id,
                 &format!("{state}: parameterized"),
                 text,
-                value(standard_table, state, &parameterized, text),
+                value(STANDARD.mode_shapes[table], state, &parameterized, text),
                 Tolerance::default(),
             ));
         }
@@ -279,25 +531,27 @@ fn compare_mode_shapes(
                 continue;
             };
             let ours = format!("expanded_mode_{m}{suffix}");
-            standard.extend(ctx.compare(
-                id,
-                &format!("{state}: mode {k}, standard (our mode {m})"),
-                text,
-                value(standard_table, state, &ours, text),
-                Tolerance::default(),
-            ));
-            variant.extend(ctx.compare(
-                id,
-                &format!("{state}: mode {k}, as-published variant (our mode {m})"),
-                text,
-                value(variant_table, state, &ours, text),
-                variant_tolerance(state),
-            ));
+            for ((ours_table, label), out) in expansions.iter().zip(expanded.iter_mut()) {
+                let tolerance = if *label == "as-published variant" {
+                    approximation_accuracy(kind, state)
+                } else {
+                    Tolerance::default()
+                };
+                out.extend(ctx.compare(
+                    id,
+                    &format!("{state}: mode {k}, {label} (our mode {m})"),
+                    text,
+                    value(*ours_table, state, &ours, text),
+                    tolerance,
+                ));
+            }
         }
     }
+    let [standard, clean_shift, variant] = expanded;
     ModeShapeComparisons {
         own,
         standard,
+        clean_shift,
         variant,
     }
 }

@@ -15,6 +15,7 @@ pub mod pc_convergence;
 pub mod pc_expand;
 pub mod pc_monte_carlo;
 pub mod pc_simulate;
+mod printed_control;
 mod reference;
 
 pub use assess::assess as assess_chapter_5;
