@@ -1,7 +1,8 @@
 //! The reproduction report: deterministic, complete in its references, every
 //! erratum it lists used by a comparison, its tallies those of its
 //! machine-readable twin, fitted values disclosed and out of the headline,
-//! every transcribed claim assessed, no long paragraph said twice.
+//! every transcribed claim assessed, no long paragraph said twice, and the
+//! printed-model controls beside the chain results they check.
 
 mod common;
 
@@ -307,6 +308,7 @@ fn every_transcribed_claim_is_assessed() {
         "fig_4_11",
         "fig_6_1",
         "prose_6_linearization",
+        "table_6_1",
         "case1967_prose_findings",
     ] {
         assert!(with_claims.contains(id), "{id} has no claim verdict");
@@ -341,5 +343,62 @@ fn no_long_paragraph_is_said_twice() {
         if s.chars().count() > mavpc_report::render::REPEATED_PARAGRAPH_CHARS {
             assert!(seen.insert(s), "said twice: {s}");
         }
+    }
+}
+
+/// The compared values of item `id` whose name contains `marker`: (their
+/// evidence classes, how many are within tolerance).
+fn values_named<'r>(r: &'r ShippedReports, id: &str, marker: &str) -> (Vec<&'r str>, usize) {
+    let (ids, items) = (column(&r.comparisons, "id"), column(&r.comparisons, "item"));
+    let (evidence, within) = (
+        column(&r.comparisons, "evidence"),
+        column(&r.comparisons, "within"),
+    );
+    let rows: Vec<usize> = (0..ids.len())
+        .filter(|&k| ids[k] == id && items[k].contains(marker))
+        .collect();
+    (
+        rows.iter().map(|&k| evidence[k]).collect(),
+        rows.iter().filter(|&&k| within[k] == "yes").count(),
+    )
+}
+
+#[test]
+fn printed_model_controls_stand_beside_the_chain_results() {
+    let r = shipped_reports();
+    // Tables 6-1…6-4: the parameterized column from the printed Eq 6-40. It
+    // misses u/θ (2.4264 against 2.427), α/θ (0.98943 against 0.9891) and
+    // the phugoid α phase (8.69° against 8.655°), among others.
+    let mut within = 0;
+    for id in ["table_6_1", "table_6_2", "table_6_3", "table_6_4"] {
+        let (classes, ok) = values_named(r, id, "(printed-model control)");
+        assert_eq!(classes, ["printed_arithmetic"; 3], "{id}");
+        within += ok;
+        // The unfitted clean-shift reading is compared, as independent evidence.
+        let (classes, _) = values_named(r, id, "clean shift");
+        assert!(
+            classes.len() == 18 && classes.iter().all(|c| *c == "independent"),
+            "{id}: {classes:?}"
+        );
+    }
+    assert_eq!(within, 7);
+    // Eq 8-9: all 30 gains designed on the printed Eq 8-2.
+    assert_eq!(
+        values_named(r, "eq_8_9", "(printed-model control)").0.len(),
+        30
+    );
+    // Eq 8-2: its longitudinal block follows from the printed Eq 6-40 and,
+    // within its rounding, from the printed Eq 6-38.
+    for source in ["from the printed Eq 6-40", "from the printed Eq 6-38"] {
+        let (classes, ok) = values_named(r, "eq_8_2", source);
+        assert_eq!((classes.len(), ok), (36, 36), "{source}");
+    }
+    // The printed Tables 8-1/8-2 follow their own Eq 8-11 and Eq 8-13.
+    for (id, marker) in [("table_8_1", "(Eq 8-11)"), ("prose_8_sensing", "(Eq 8-13)")] {
+        assert_eq!(
+            values_named(r, id, marker),
+            (vec!["printed_arithmetic"], 1),
+            "{id}"
+        );
     }
 }

@@ -41,8 +41,10 @@ Eq 6-38 (A0 = A_AVL under the ratio rule of Eq 6-37) and its B to check the tran
                 "A typo: the linear model's elevator effectiveness is not that printed; every downstream result here uses 3.798.",
             )
             .note(
-            "Eq 6-40 is the tangent linearization of Eq 6-38 at 3.5 % (Eq 6-39) from the unrounded coefficients; \
-computed from the printed Eq 6-38 digits instead it would miss d(A11) and d(A22) by several units of the last digit.",
+            "Eq 6-40 is the tangent linearization of Eq 6-38 at 3.5 % (Eq 6-39) from the unrounded coefficients. From \
+the printed Eq 6-38 digits instead, d(A11) and d(A22) differ from the printed ones by several units of the last digit, yet \
+every entry lies in the range the rounding of the printed Eq 6-38 allows (the printed-model control of Eq 8-2, whose \
+longitudinal block repeats Eq 6-40 digit for digit).",
         ),
         "eq_6_39" => Assessment::new(&[EQ_6_40.id()])
             .with(ctx.compare_values(
@@ -182,10 +184,15 @@ Eq 6-38, agrees with the printed equation's 7.348 % to within its Table 4-13 dri
         ))
 }
 
-/// The calibrated values of our Eq 6-38, as its model artifact lists them.
+/// The calibrated values of our Eq 6-38, as its model artifact (the one
+/// whose equation is Eq 6-38 and which lists conventions) lists them.
 fn calibrated_values(ctx: &Context) -> String {
-    ctx.value(EQ_6_38)
-        .and_then(|v| v.get("conventions")?.as_array().cloned())
+    ctx.all_artifacts()
+        .find(|a| {
+            a.value.get("equation").and_then(|e| e.as_str()) == Some("Eq 6-38")
+                && a.value.get("conventions").is_some()
+        })
+        .and_then(|a| a.value.get("conventions")?.as_array().cloned())
         .unwrap_or_default()
         .iter()
         .filter_map(|c| c.as_str())
