@@ -23,7 +23,7 @@ pub struct Report;
 impl Step for Report {
     type Params = ReportParams;
     const KIND: &'static str = "report";
-    const VERSION: u32 = 7;
+    const VERSION: u32 = 8;
     const SUMMARY: &'static str =
         "REPORT.md: every published table and figure beside ours, verdicts, errata, conventions";
 
