@@ -23,7 +23,7 @@ pub struct Report;
 impl Step for Report {
     type Params = ReportParams;
     const KIND: &'static str = "report";
-    const VERSION: u32 = 7;
+    const VERSION: u32 = 8;
     /// REPORT.md links our figures relative to the results directory.
     const READS_LAYOUT: bool = true;
     const SUMMARY: &'static str =
