@@ -10,12 +10,14 @@ mod assignment;
 mod intensity_polynomial;
 mod linearization;
 mod modes;
+mod moment_trim;
 mod response_derivatives;
 mod scaling;
 
 pub use assignment::min_cost_assignment;
 pub use intensity_polynomial::IntensityPolynomial;
 pub use linearization::{polynomial_derivative_at, tangent_linearization};
+pub use moment_trim::{moment_trim, MomentTrim};
 pub use modes::{
     find_phugoid_split, modal_sweep, mode_shape, phugoid_discriminant, track_modes,
     unwrap_phase_deg, ModalSweep, ModeRole, ModeShape, PhugoidSplit, RelativeComponent,
@@ -93,6 +95,27 @@ pub enum LongitudinalError {
         rate: String,
         state: String,
         c0: f64,
+    },
+    #[error(
+        "the fitted CM(α) at I = 0 has no zero with negative slope in the tested range α = {alpha_min_deg}…{alpha_max_deg}° \
+         (CM = {cm_at_min} at {alpha_min_deg}°, {cm_at_max} at {alpha_max_deg}°): there is no statically stable moment \
+         trim (Eq 6-24 without thrust, CM_trim = 0) to derive the trim state from; check the sign of the CM `a` term, \
+         or use `trim: a_priori` or `trim: calibrated`"
+    )]
+    NoStableMomentTrim {
+        alpha_min_deg: f64,
+        alpha_max_deg: f64,
+        cm_at_min: f64,
+        cm_at_max: f64,
+    },
+    #[error(
+        "at the moment trim α0 = {alpha_deg}° the fitted CL = {lift_coefficient} and CD = {drag_coefficient} give \
+         CL·cos α0 + CD·sin α0 ≤ 0: no upright glide satisfies Eq 6-23 (lift must carry the weight)"
+    )]
+    NoUprightGlide {
+        alpha_deg: f64,
+        lift_coefficient: f64,
+        drag_coefficient: f64,
     },
     #[error("{what} must be finite and {expected}, got {value}")]
     InvalidValue {

@@ -171,14 +171,17 @@ impl SurfaceTerm {
     }
 }
 
-/// CL, CD and CM surfaces of the sweep-family regression (Table 4-13), and
-/// the largest intensity of the design (for the series of a rational entry).
+/// CL, CD and CM surfaces of the sweep-family regression (Table 4-13), the
+/// largest intensity of the design (for the series of a rational entry) and
+/// the tested range of α (where a moment trim may be sought).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TunnelCoefficients {
     pub lift: CoefficientSurface,
     pub drag: CoefficientSurface,
     pub pitching_moment: CoefficientSurface,
     pub intensity_max_pct: f64,
+    /// Lowest and highest α of the design [deg].
+    pub alpha_range_deg: [f64; 2],
     /// Terms left out by request (`response: term`), for the notes.
     pub dropped: Vec<String>,
 }
@@ -196,6 +199,7 @@ impl TunnelCoefficients {
         }
         let mut dropped = Vec::new();
         let mut intensity_max_pct: f64 = 0.0;
+        let mut alpha_range_deg = [f64::INFINITY, f64::NEG_INFINITY];
         let mut find =
             |c: AerodynamicCoefficient| -> Result<CoefficientSurface, LongitudinalError> {
                 let m = models.iter().find(|m| m.coefficient == c).ok_or(
@@ -206,6 +210,11 @@ impl TunnelCoefficients {
                 if let Some(i) = m.fit.surface.factor_index("I") {
                     let f = &m.fit.surface.factors()[i];
                     intensity_max_pct = intensity_max_pct.max(f.center + f.half_range);
+                }
+                if let Some(i) = m.fit.surface.factor_index("a") {
+                    let f = &m.fit.surface.factors()[i];
+                    alpha_range_deg[0] = alpha_range_deg[0].min(f.center - f.half_range);
+                    alpha_range_deg[1] = alpha_range_deg[1].max(f.center + f.half_range);
                 }
                 let mut terms = Vec::new();
                 for e in &m.fit.natural {
@@ -224,6 +233,7 @@ impl TunnelCoefficients {
             drag: find(AerodynamicCoefficient::Drag)?,
             pitching_moment: find(AerodynamicCoefficient::PitchingMoment)?,
             intensity_max_pct,
+            alpha_range_deg,
             dropped,
         })
     }

@@ -511,6 +511,7 @@ pub(super) mod tests {
             drag: terms(0.0207, 0.00486, 1.16e-3, 6.93e-5, -2.24e-4, -4.24e-4, 0.0),
             pitching_moment: terms(-0.223, -0.0435, 0.0, 0.0124, 4.42e-4, 0.0105, 0.0),
             intensity_max_pct: 3.85,
+            alpha_range_deg: [-10.0, 10.0],
             dropped: Vec::new(),
         }
     }
@@ -871,6 +872,7 @@ pub(super) mod tests {
             drag: surface_of(&truths[1]),
             pitching_moment: surface_of(&truths[2]),
             intensity_max_pct: 3.85,
+            alpha_range_deg: [-10.0, 10.0],
             dropped: Vec::new(),
         };
         let trim = TrimState {

@@ -6,8 +6,9 @@ use crate::equation::{publish_equation, DocumentId};
 use mavpc_aero::avl::parse_avl_model;
 use mavpc_aero::avl::AvlModel;
 use mavpc_aero::longitudinal::{
-    scale_avl_model, trim_alpha_from_avl, AlphaDotCoupling, AvlScaling, ScalingConventions,
-    SlopeUnits, TrimState, TrimVelocity, TunnelCoefficients, XAlphaForm, ZAlphaForm,
+    moment_trim, scale_avl_model, trim_alpha_from_avl, AlphaDotCoupling, AvlScaling, MomentTrim,
+    ScalingConventions, SlopeUnits, TrimState, TrimVelocity, TunnelCoefficients, XAlphaForm,
+    ZAlphaForm,
 };
 use mavpc_aero::models::ModelArtifact;
 use mavpc_aero::tunnel::DynamicFamily;
@@ -29,6 +30,12 @@ pub enum TrimSource {
     /// model, CL/CD/CM from the regression at α0 (I = 0, zero rates), the α
     /// cross terms at α0; only `mass_time_s` is taken from the parameters.
     APriori,
+    /// Derived from the regression alone (Eq 6-22…6-24 without thrust): α0
+    /// where the fitted CM(α; I = 0) is zero with negative slope in the tested
+    /// α range, CL/CD there, θ0 and the weight coefficient of the glide; only
+    /// `mass_time_s` is taken from the parameters. Needs `slope_units:
+    /// per_radian`.
+    MomentTrim,
 }
 
 mavpc_engine::step_params! {
@@ -37,8 +44,10 @@ mavpc_engine::step_params! {
     /// minimax fit of all 24 printed numbers of Eq 6-38 and Eq 6-40), not
     /// derived; `trim: a_priori` derives them instead.
     pub struct AvlScalingParams {
-        /// Trim source: `calibrated` (the values below) or `a_priori` (α0 from
-        /// the AVL entry A(u̇, q), trim coefficients from the regression at α0).
+        /// Trim source: `calibrated` (the values below), `a_priori` (α0 from
+        /// the AVL entry A(u̇, q), trim coefficients from the regression at α0)
+        /// or `moment_trim` (α0 where the fitted CM is zero at I = 0, Eq 6-24;
+        /// needs `slope_units: per_radian`).
         trim: TrimSource = TrimSource::Calibrated, unit "";
         /// Trim angle of attack α0 in the sines and cosines of Eq 6-25…6-34.
         /// Calibrated against the publication, not derived (the AVL entry
@@ -181,10 +190,10 @@ impl Step for AvlRatioScaling {
         let tunnel = TunnelCoefficients::from_models(&regression.models, &p.drop_terms)
             .map_err(|e| anyhow::anyhow!("input `regression`: {e}"))?;
         let conventions = scaling_conventions(p);
-        let trim = trim_state(p, &tunnel, &avl)?;
+        let (trim, glide) = trim_state(p, &tunnel, &avl, inputs)?;
         let scaling = scale_avl_model(&avl.longitudinal, &tunnel, &trim, &conventions)
             .map_err(|e| anyhow::anyhow!("{}: {e}", file.path))?;
-        let settings = settings(p, &trim, &conventions);
+        let settings = settings(p, &trim, glide.as_ref(), &conventions);
         let conventions_text: Vec<String> = settings.iter().map(convention_sentence).collect();
         let mut notes = equation_notes(&regression, &avl, &scaling, &tunnel, &conventions_text);
         notes.extend(calibration_warning(p.trim, &regression));
@@ -282,7 +291,8 @@ fn calibration_warning(trim: TrimSource, regression: &FittedFamily) -> Option<St
         .starts_with("Computed from reconstructed data (");
     (trim == TrimSource::Calibrated && !shipped).then(|| {
         "Warning: `trim: calibrated` uses the trim state fitted to the dissertation's printed Eq 6-38 for its own \
-         data; these data are not the shipped reconstruction, so use `trim: a_priori` (α0 from the AVL model, \
+         data; these data are not the shipped reconstruction, so use `trim: moment_trim` (α0 where this \
+         regression's CM is zero, with `slope_units: per_radian`) or `trim: a_priori` (α0 from the AVL model, \
          trim coefficients from this regression at α0)."
             .to_owned()
     })
@@ -299,32 +309,70 @@ fn polynomial_form(degree: usize) -> String {
     (0..=degree).map(power).collect::<Vec<_>>().join(" + ")
 }
 
+/// The trim state per `trim`, with the moment trim's glide when derived
+/// from it.
 fn trim_state(
     p: &AvlScalingParams,
     tunnel: &TunnelCoefficients,
     avl: &AvlModel,
-) -> anyhow::Result<TrimState> {
+    inputs: &Inputs,
+) -> anyhow::Result<(TrimState, Option<MomentTrim>)> {
+    let derived = |alpha_rad: f64, [cl, cd, cm]: [f64; 3]| TrimState {
+        alpha_rad,
+        mass_time_s: p.mass_time_s,
+        lift_coefficient: cl,
+        drag_coefficient: cd,
+        pitching_moment_coefficient: cm,
+        derivative_alpha_rad: alpha_rad,
+    };
     Ok(match p.trim {
-        TrimSource::Calibrated => TrimState {
-            alpha_rad: p.trim_alpha_rad,
-            mass_time_s: p.mass_time_s,
-            lift_coefficient: p.trim_lift_coefficient,
-            drag_coefficient: p.trim_drag_coefficient,
-            pitching_moment_coefficient: p.trim_pitching_moment_coefficient,
-            derivative_alpha_rad: p.derivative_alpha_rad,
-        },
+        TrimSource::Calibrated => (
+            TrimState {
+                alpha_rad: p.trim_alpha_rad,
+                mass_time_s: p.mass_time_s,
+                lift_coefficient: p.trim_lift_coefficient,
+                drag_coefficient: p.trim_drag_coefficient,
+                pitching_moment_coefficient: p.trim_pitching_moment_coefficient,
+                derivative_alpha_rad: p.derivative_alpha_rad,
+            },
+            None,
+        ),
         TrimSource::APriori => {
             let alpha = trim_alpha_from_avl(&avl.longitudinal, avl.flight_speed_m_s)?;
-            let [cl, cd, cm] = tunnel.trim_at(p.slope_units.regression_alpha(alpha));
-            TrimState {
-                alpha_rad: alpha,
-                mass_time_s: p.mass_time_s,
-                lift_coefficient: cl,
-                drag_coefficient: cd,
-                pitching_moment_coefficient: cm,
-                derivative_alpha_rad: alpha,
-            }
+            let coefficients = tunnel.trim_at(p.slope_units.regression_alpha(alpha));
+            (derived(alpha, coefficients), None)
         }
+        TrimSource::MomentTrim => {
+            let glide = surface_moment_trim(p, tunnel, inputs)?;
+            let coefficients = [
+                glide.lift_coefficient,
+                glide.drag_coefficient,
+                glide.pitching_moment_coefficient,
+            ];
+            (derived(glide.alpha_rad(), coefficients), Some(glide))
+        }
+    })
+}
+
+/// The moment trim of the regression's own surfaces (Eq 6-22…6-24), which
+/// is an angle in the regression's degrees: only per-radian slopes put it
+/// back into the per-degree polynomials as that angle.
+fn surface_moment_trim(
+    p: &AvlScalingParams,
+    tunnel: &TunnelCoefficients,
+    inputs: &Inputs,
+) -> anyhow::Result<MomentTrim> {
+    anyhow::ensure!(
+        p.slope_units == SlopeUnits::PerRadian,
+        "`trim: moment_trim` needs `slope_units: per_radian` (got `{}`): the zero of CM is an angle in degrees, the \
+         regression's unit, and `natural_as_is` would put its radian value into the per-degree polynomials, where CM \
+         is not zero",
+        enum_name(&p.slope_units)
+    );
+    moment_trim(tunnel).map_err(|e| {
+        let regression = inputs.artifacts("regression");
+        let source = regression.first().map_or("", |a| a.reference.as_str());
+        anyhow::anyhow!("`trim: moment_trim`, input `regression` ({source}): {e}")
     })
 }
 
@@ -337,12 +385,45 @@ fn enum_name<T: Serialize>(v: &T) -> String {
 
 /// The status of a value fitted to the printed digits.
 const CALIBRATED: &str = "calibrated against the publication, not derived";
+/// The status of a value derived from the fitted CM's zero (Eq 6-24).
+const MOMENT_TRIM: &str = "derived (moment trim of the fitted surfaces, Eq 6-22…6-24)";
 
 /// Every setting of the scaling: the trim state, then the conventions.
-fn settings(p: &AvlScalingParams, trim: &TrimState, c: &ScalingConventions) -> Vec<ConventionRow> {
+fn settings(
+    p: &AvlScalingParams,
+    trim: &TrimState,
+    glide: Option<&MomentTrim>,
+    c: &ScalingConventions,
+) -> Vec<ConventionRow> {
     let mut rows = trim_settings(p, trim);
+    rows.extend(glide.map(glide_settings).into_iter().flatten());
     rows.extend(convention_settings(c));
     rows
+}
+
+/// The moment trim's glide (Eq 6-22/6-23 without thrust), which the ratio
+/// rule does not use (θ0 enters only the AVL θ column, m·g cancels).
+fn glide_settings(glide: &MomentTrim) -> Vec<ConventionRow> {
+    let row = |setting, value, meaning| {
+        ConventionRow::new(setting, format_full(value), MOMENT_TRIM, meaning)
+    };
+    vec![
+        row(
+            "trim_pitching_moment_slope_per_deg",
+            glide.pitching_moment_slope_per_deg,
+            "∂CM/∂α at α0, I = 0 (negative: a stable trim)",
+        ),
+        row(
+            "trim_pitch_attitude_rad",
+            glide.pitch_attitude_rad,
+            "θ0 of the glide, Eq 6-22/6-23 without thrust (not used: A0 keeps the AVL θ column)",
+        ),
+        row(
+            "weight_coefficient",
+            glide.weight_coefficient,
+            "C_W = m·g/(Q·S_ref) of the glide, Eq 6-22/6-23 (not used: it cancels in the ratio)",
+        ),
+    ]
 }
 
 /// The trim source and the trim state it gave (Eq 6-7…6-9, Eq 6-25…6-34).
@@ -350,6 +431,7 @@ fn trim_settings(p: &AvlScalingParams, trim: &TrimState) -> Vec<ConventionRow> {
     let trim_status = match p.trim {
         TrimSource::Calibrated => CALIBRATED,
         TrimSource::APriori => "derived (a-priori trim)",
+        TrimSource::MomentTrim => MOMENT_TRIM,
     };
     let trim_value = |setting, value, meaning| {
         ConventionRow::new(setting, format_full(value), trim_status, meaning)
@@ -565,18 +647,7 @@ mod tests {
         dir: &Path,
         params: &AvlScalingParams,
     ) -> anyhow::Result<(FittedFamily, ModelArtifact, Vec<String>)> {
-        let regression = StepRun::new()
-            .file("data", dir, "data/tunnel/sweep.csv")?
-            .run::<DynamicRegression>(&Default::default())?;
-        let scaling = StepRun::new()
-            .output(
-                "regression",
-                &regression,
-                "dynamic_sweep",
-                dynamic_regression::MODEL.name(),
-            )?
-            .file("avl", dir, "data/avl/genmav.yaml")?
-            .run::<AvlRatioScaling>(params)?;
+        let (regression, scaling) = regression_and_scaling(dir, params)?;
         let linear = StepRun::new()
             .output("model", &scaling, "avl_scaling", MODEL.name())?
             .run::<Linearize>(&Default::default())?;
@@ -601,6 +672,26 @@ mod tests {
             })
             .unwrap_or_default();
         Ok((fitted, model, notes))
+    }
+
+    /// dynamic_regression → avl_scaling on `dir`: both steps' outputs.
+    fn regression_and_scaling(
+        dir: &Path,
+        params: &AvlScalingParams,
+    ) -> anyhow::Result<(Outputs, Outputs)> {
+        let regression = StepRun::new()
+            .file("data", dir, "data/tunnel/sweep.csv")?
+            .run::<DynamicRegression>(&Default::default())?;
+        let scaling = StepRun::new()
+            .output(
+                "regression",
+                &regression,
+                "dynamic_sweep",
+                dynamic_regression::MODEL.name(),
+            )?
+            .file("avl", dir, "data/avl/genmav.yaml")?
+            .run::<AvlRatioScaling>(params)?;
+        Ok((regression, scaling))
     }
 
     fn value<T: serde::de::DeserializeOwned>(outputs: &Outputs, name: &str) -> T {
@@ -680,6 +771,67 @@ mod tests {
         assert!(
             notes.iter().any(|n| n.contains("`drop_terms`: CM: td*I")),
             "{notes:?}"
+        );
+        std::fs::remove_dir_all(dir).ok();
+    }
+
+    fn moment_trimmed() -> AvlScalingParams {
+        AvlScalingParams {
+            trim: TrimSource::MomentTrim,
+            slope_units: SlopeUnits::PerRadian,
+            ..Default::default()
+        }
+    }
+
+    /// The rows of the conventions table, by setting.
+    fn settings_of(outputs: &Outputs) -> std::collections::BTreeMap<String, ConventionRow> {
+        let Some(Artifact::Table(table)) = outputs.get(AVL_SCALING_CONVENTIONS.artifact_name())
+        else {
+            panic!("no conventions table");
+        };
+        let rows: Vec<ConventionRow> = table.rows().unwrap();
+        rows.into_iter().map(|r| (r.setting.clone(), r)).collect()
+    }
+
+    #[test]
+    fn moment_trim_is_the_stable_zero_of_the_fitted_moment() {
+        let dir = generated_data("moment-trim", 0.0, 0.0, |_| 0.0);
+        chain(&dir, &moment_trimmed()).unwrap();
+        let (regression, scaling) = regression_and_scaling(&dir, &moment_trimmed()).unwrap();
+        let fitted: FittedFamily = value(&regression, dynamic_regression::MODEL.name());
+        // The shipped sweep CM at I = 0 and zero rates is linear in α: its zero.
+        let (c0, ca) = (coefficient(&fitted, 2, "1"), coefficient(&fitted, 2, "a"));
+        let alpha_deg = -c0 / ca;
+        let rows = settings_of(&scaling);
+        let number = |s: &str| rows[s].value.parse::<f64>().unwrap();
+        assert!((number("trim_alpha_rad") - alpha_deg.to_radians()).abs() < 1e-12);
+        assert!(number("trim_pitching_moment_coefficient").abs() < 1e-12);
+        assert!(number("trim_pitching_moment_slope_per_deg") < 0.0);
+        let cl = coefficient(&fitted, 0, "1") + coefficient(&fitted, 0, "a") * alpha_deg;
+        assert!((number("trim_lift_coefficient") - cl).abs() < 1e-9);
+        assert!(rows["weight_coefficient"].status.contains("Eq 6-22…6-24"));
+        std::fs::remove_dir_all(dir).ok();
+    }
+
+    #[test]
+    fn moment_trim_errors_name_the_key_and_the_input() {
+        let dir = generated_data("moment-trim-errors", 0.0, 0.1, |[a, _, _, _]| a);
+        // Degrees put in as radians: refused, naming the key to change.
+        let natural = AvlScalingParams {
+            slope_units: SlopeUnits::NaturalAsIs,
+            ..moment_trimmed()
+        };
+        let e = chain(&dir, &natural).unwrap_err().to_string();
+        assert!(
+            e.contains("`trim: moment_trim` needs `slope_units: per_radian` (got `natural_as_is`)"),
+            "{e}"
+        );
+        // CM slope made positive (−0.0435 + 0.1 per deg): no stable zero.
+        let e = chain(&dir, &moment_trimmed()).unwrap_err().to_string();
+        assert!(
+            e.contains("input `regression` (dynamic_sweep.model)")
+                && e.contains("no zero with negative slope in the tested range α = -10…10°"),
+            "{e}"
         );
         std::fs::remove_dir_all(dir).ok();
     }
