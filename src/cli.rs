@@ -212,6 +212,26 @@ itself never reads data/published/."
         #[arg(long)]
         check: bool,
     },
+    /// Write a synthetic example data set from its truth.yaml (data/examples/*/).
+    #[command(
+        long_about = "Write a synthetic example data set from the known truth in DIR/truth.yaml.
+
+truth.yaml states the coefficients of CL, CD and CM (natural units), the factor levels, a design (full or half \
+factorial, face points, centre runs, extra runs, replicates), the noise (orthogonal to the full quadratic \
+model, seeded) and the flow; the data file it names is written beside it, the same bytes every time. See \
+data/examples/README.md.
+
+Examples:
+  mavpc generate-example data/examples/turbulent_slopes
+  mavpc generate-example data/examples/turbulent_slopes --check"
+    )]
+    GenerateExample {
+        /// The example directory (holding truth.yaml).
+        dir: PathBuf,
+        /// Do not write: fail if the file on disk differs from what would be written.
+        #[arg(long)]
+        check: bool,
+    },
     /// Check tunnel data files against their schema and design, without running anything.
     #[command(
         long_about = "Check tunnel data files against their schema and design, without running anything.
@@ -381,6 +401,7 @@ fn dispatch(command: Command, registry: &Registry) -> anyhow::Result<ExitCode> {
             seed,
             check,
         } => reconstruct_data(&root, &out, seed, check),
+        Command::GenerateExample { dir, check } => generate_example_data(&dir, check),
         Command::CheckData { files } => check_data(&files),
         Command::Clean {
             pipeline,
@@ -817,6 +838,42 @@ fn reconstruct_data(root: &Path, out: &Path, seed: u64, check: bool) -> anyhow::
         ("dynamic_reef_sweep.csv", &data.dynamic_sweep),
         ("dynamic_reef_dihedral.csv", &data.dynamic_dihedral),
     ];
+    write_or_check(
+        &dir,
+        &files,
+        check,
+        "the reconstructed data files are up to date",
+        "mavpc reconstruct-data",
+    )
+}
+
+/// `mavpc generate-example`.
+fn generate_example_data(dir: &Path, check: bool) -> anyhow::Result<ExitCode> {
+    use mavpc_reconstruct::example::{generate_example, ExampleTruth, TRUTH_FILE};
+    let path = dir.join(TRUTH_FILE);
+    let file = path.display().to_string();
+    let text =
+        std::fs::read_to_string(&path).map_err(|e| anyhow::anyhow!("cannot read {file}: {e}"))?;
+    let data = generate_example(&ExampleTruth::parse(&text, &file)?, &file)?;
+    write_or_check(
+        dir,
+        &[(data.file_name.as_str(), &data.csv)],
+        check,
+        "the example data file is up to date",
+        &format!("mavpc generate-example {}", dir.display()),
+    )
+}
+
+/// Writes each `(name, text)` into `dir` (through a temporary file), or with
+/// `check` compares them with the files there: exit code 1 naming the stale
+/// files and `regenerate`, the command that rewrites them.
+fn write_or_check(
+    dir: &Path,
+    files: &[(&str, &String)],
+    check: bool,
+    up_to_date: &str,
+    regenerate: &str,
+) -> anyhow::Result<ExitCode> {
     let mut stale = Vec::new();
     for (name, text) in files {
         let path = dir.join(name);
@@ -825,7 +882,7 @@ fn reconstruct_data(root: &Path, out: &Path, seed: u64, check: bool) -> anyhow::
                 stale.push(path.display().to_string());
             }
         } else {
-            std::fs::create_dir_all(&dir)?;
+            std::fs::create_dir_all(dir)?;
             let tmp = dir.join(format!(".{name}.tmp"));
             std::fs::write(&tmp, text)?;
             std::fs::rename(&tmp, &path)?;
@@ -834,12 +891,12 @@ fn reconstruct_data(root: &Path, out: &Path, seed: u64, check: bool) -> anyhow::
     }
     if stale.is_empty() {
         if check {
-            println!("the reconstructed data files are up to date");
+            println!("{up_to_date}");
         }
         Ok(ExitCode::SUCCESS)
     } else {
         eprintln!(
-            "error: out of date (run `mavpc reconstruct-data`): {}",
+            "error: out of date (run `{regenerate}`): {}",
             stale.join(", ")
         );
         Ok(ExitCode::from(1))

@@ -32,25 +32,32 @@ pub struct CsvProvenance {
     pub details: Vec<String>,
 }
 
-fn write_csv(provenance: &CsvProvenance, header: &[String], rows: &[Vec<String>]) -> String {
+/// The comment block of a reconstructed data file.
+fn reconstructed_banner(provenance: &CsvProvenance) -> Vec<String> {
+    let mut lines: Vec<String> = [
+        "RECONSTRUCTED DATA - NOT MEASUREMENTS",
+        provenance.title.as_str(),
+        "Reconstructed from the summary statistics published in B. C. Roberts, \"Polynomial Chaos",
+        "Analysis of Micro Air Vehicles in Turbulence\", PhD dissertation, University of Florida, 2012,",
+        "Chapter 4. The raw tunnel measurements were never published; these values are built so that",
+        "this project's analyses recover the published statistics, and carry no other information.",
+        "Regenerate with: cargo run --release -- reconstruct-data",
+    ]
+    .map(str::to_owned)
+    .to_vec();
+    lines.extend(provenance.details.iter().cloned());
+    lines
+}
+
+/// `#` comment lines (`banner`, then the digits written), the header, the rows.
+fn write_csv(banner: &[String], header: &[String], rows: &[Vec<String>]) -> String {
     let mut text = String::new();
     let mut comment = |line: &str| {
         text.push_str("# ");
         text.push_str(line);
         text.push('\n');
     };
-    comment("RECONSTRUCTED DATA - NOT MEASUREMENTS");
-    comment(&provenance.title);
-    comment(
-        "Reconstructed from the summary statistics published in B. C. Roberts, \"Polynomial Chaos",
-    );
-    comment("Analysis of Micro Air Vehicles in Turbulence\", PhD dissertation, University of Florida, 2012,");
-    comment("Chapter 4. The raw tunnel measurements were never published; these values are built so that");
-    comment(
-        "this project's analyses recover the published statistics, and carry no other information.",
-    );
-    comment("Regenerate with: cargo run --release -- reconstruct-data");
-    for line in &provenance.details {
+    for line in banner {
         comment(line);
     }
     comment(&format!(
@@ -121,12 +128,17 @@ pub fn static_runs_to_csv_string(runs: &[StaticRun], provenance: &CsvProvenance)
             row
         })
         .collect();
-    write_csv(provenance, &header, &rows)
+    write_csv(&reconstructed_banner(provenance), &header, &rows)
 }
 
 /// `data/tunnel/dynamic_reef_{sweep,dihedral}.csv`, columns as [`columns::DYNAMIC`]
 /// declares them.
 pub fn dynamic_runs_to_csv_string(runs: &[DynamicRun], provenance: &CsvProvenance) -> String {
+    dynamic_runs_with_banner(runs, &reconstructed_banner(provenance))
+}
+
+/// Dynamic runs as CSV after the comment lines `banner`.
+pub(crate) fn dynamic_runs_with_banner(runs: &[DynamicRun], banner: &[String]) -> String {
     let header: Vec<String> = columns::DYNAMIC.iter().map(|c| c.name.to_owned()).collect();
     let rows: Vec<Vec<String>> = runs
         .iter()
@@ -162,7 +174,7 @@ pub fn dynamic_runs_to_csv_string(runs: &[DynamicRun], provenance: &CsvProvenanc
             row
         })
         .collect();
-    write_csv(provenance, &header, &rows)
+    write_csv(banner, &header, &rows)
 }
 
 /// Test-only reader (the pipeline reads these files with its own ingestion): records

@@ -288,25 +288,101 @@ pub fn generate_dynamic(
     let factors = family.factors();
     check_design_coding(design, &factors, &surface)?;
     let points = design.points();
-    let n = points.len();
-    let natural = Matrix::from_fn(n, factors.len(), |i, j| {
-        design.level(factors[j], points[i].level_index[j])
-    });
-    let responses = family_responses(truth, family, &surface, &natural, noise)?;
-    let mut run_order: Vec<u32> = (1..=n as u32).collect();
-    run_order.shuffle(&mut sample_rng(noise.seed, family_stream(family) + 3));
-    let dynamic_pressure_pa = 0.5 * design.air_density_kg_m3 * design.airspeed_m_s.powi(2);
-    let q_s = dynamic_pressure_pa * design.reference_area_m2;
-    let value_of = |factor: DynamicFactor, i: usize| match factors.iter().position(|&f| f == factor)
-    {
-        Some(j) => natural[(i, j)],
-        None => design.levels[&factor][0],
-    };
     let i_column = factors
         .iter()
         .position(|&f| f == DynamicFactor::TurbulenceIntensity)
         .expect("every family has the turbulence-intensity factor");
-    Ok(points
+    let plan = RunPlan {
+        natural: Matrix::from_fn(points.len(), factors.len(), |i, j| {
+            design.level(factors[j], points[i].level_index[j])
+        }),
+        runs: points
+            .iter()
+            .map(|p| PlannedRun {
+                std_order: p.std_order,
+                point_type: p.point_type,
+                grid: TurbulenceGrid::ALL[(p.level_index[i_column] + 1) as usize],
+            })
+            .collect(),
+        other_configuration: design.levels[&family_other_configuration(family)][0],
+    };
+    runs_from_plan(&plan, truth, family, &surface, noise, &design.flow())
+}
+
+/// The configuration factor a family does not vary (Γ for the sweep family).
+fn family_other_configuration(family: DynamicFamily) -> DynamicFactor {
+    match family {
+        DynamicFamily::Sweep => DynamicFactor::Dihedral,
+        DynamicFamily::Dihedral => DynamicFactor::SweepLe,
+    }
+}
+
+/// The flow and reference quantities that turn coefficients into the force
+/// and moment columns.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TunnelFlow {
+    pub airspeed_m_s: f64,
+    pub air_density_kg_m3: f64,
+    pub reference_area_m2: f64,
+    pub reference_chord_m: f64,
+}
+
+impl DynamicDesign {
+    /// The flow of these tests.
+    pub fn flow(&self) -> TunnelFlow {
+        TunnelFlow {
+            airspeed_m_s: self.airspeed_m_s,
+            air_density_kg_m3: self.air_density_kg_m3,
+            reference_area_m2: self.reference_area_m2,
+            reference_chord_m: self.reference_chord_m,
+        }
+    }
+}
+
+/// What a run is besides its design point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PlannedRun {
+    pub std_order: u32,
+    pub point_type: PointType,
+    pub grid: TurbulenceGrid,
+}
+
+/// The runs of a data set: their design points (natural units, a column per
+/// factor of the family) and what they are.
+pub(crate) struct RunPlan {
+    pub natural: Matrix,
+    pub runs: Vec<PlannedRun>,
+    /// The value of the configuration factor the family does not vary.
+    pub other_configuration: f64,
+}
+
+/// The runs of `plan`: the responses of `truth` (in the coding of `surface`)
+/// plus noise, the run order shuffled with the noise's seed, the force and
+/// moment columns from `flow`.
+pub(crate) fn runs_from_plan(
+    plan: &RunPlan,
+    truth: &DynamicTruth,
+    family: DynamicFamily,
+    surface: &ResponseSurface,
+    noise: &DynamicNoise,
+    flow: &TunnelFlow,
+) -> Result<Vec<DynamicRun>, ReconstructError> {
+    let factors = family.factors();
+    let natural = &plan.natural;
+    let n = plan.runs.len();
+    let responses = family_responses(truth, family, surface, natural, noise)?;
+    let mut run_order: Vec<u32> = (1..=n as u32).collect();
+    run_order.shuffle(&mut sample_rng(noise.seed, family_stream(family) + 3));
+    let dynamic_pressure_pa = 0.5 * flow.air_density_kg_m3 * flow.airspeed_m_s.powi(2);
+    let q_s = dynamic_pressure_pa * flow.reference_area_m2;
+    let value_of = |factor: DynamicFactor, i: usize| match factors.iter().position(|&f| f == factor)
+    {
+        Some(j) => natural[(i, j)],
+        None => plan.other_configuration,
+    };
+    Ok(plan
+        .runs
         .iter()
         .enumerate()
         .map(|(i, p)| {
@@ -321,21 +397,21 @@ pub fn generate_dynamic(
                 std_order: p.std_order,
                 run_order: run_order[i],
                 point_type: p.point_type,
-                grid: TurbulenceGrid::ALL[(p.level_index[i_column] + 1) as usize],
+                grid: p.grid,
                 turbulence_intensity_pct: value_of(DynamicFactor::TurbulenceIntensity, i),
                 sweep_le_deg: value_of(DynamicFactor::SweepLe, i),
                 dihedral_deg: value_of(DynamicFactor::Dihedral, i),
                 alpha_deg: value_of(DynamicFactor::AngleOfAttack, i),
                 alpha_dot_deg_s: value_of(DynamicFactor::AlphaDot, i),
                 theta_dot_deg_s: value_of(DynamicFactor::ThetaDot, i),
-                airspeed_m_s: design.airspeed_m_s,
+                airspeed_m_s: flow.airspeed_m_s,
                 dynamic_pressure_Pa: dynamic_pressure_pa,
                 CL: cl,
                 CD: cd,
                 CM: cm,
                 lift_N: cl * q_s,
                 drag_N: cd * q_s,
-                pitch_moment_Nm: cm * q_s * design.reference_chord_m,
+                pitch_moment_Nm: cm * q_s * flow.reference_chord_m,
             }
         })
         .collect())

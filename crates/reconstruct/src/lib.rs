@@ -12,9 +12,14 @@
 //! - Dynamic data: a 48-run face-centred central composite design per family, responses
 //!   from reconciled unrounded coefficients plus noise orthogonal to the full quadratic
 //!   model (seeded ChaCha8), or i.i.d. noise for robustness tests.
+//!
+//! The same machinery writes the synthetic worked examples of [`example`] (`mavpc
+//! generate-example`): data from a truth chosen in a `truth.yaml`, not from the
+//! dissertation.
 
 mod csv;
 mod dynamic_data;
+pub mod example;
 pub mod reconciled;
 mod static_data;
 
@@ -24,7 +29,7 @@ pub use csv::{
 };
 pub use dynamic_data::{
     generate_dynamic, DesignPoint, DynamicDesign, DynamicNoise, DynamicTruth, NoiseKind,
-    ResponseTruth,
+    ResponseTruth, TunnelFlow,
 };
 pub use static_data::{
     generate_static, AxisLimits, ConfigurationTargets, DerivativeTargets, DragPolar, RunTimeline,
@@ -85,6 +90,12 @@ pub enum ReconstructError {
     },
     #[error("no truth coefficients for {coefficient} of the {family} family")]
     MissingTruth { family: String, coefficient: String },
+    #[error("{file}: `{key}`: {message}")]
+    ExampleTruth {
+        file: String,
+        key: String,
+        message: String,
+    },
     #[error("inconsistent published values: {0}")]
     Inconsistent(String),
     #[error(transparent)]

@@ -105,11 +105,18 @@ pub enum PointType {
     Factorial,
     Axial,
     Center,
+    /// A run outside the composite design (at a further level of a factor).
+    Additional,
 }
 
 impl PointType {
     /// Every kind, in design order.
-    pub const ALL: [PointType; 3] = [PointType::Factorial, PointType::Axial, PointType::Center];
+    pub const ALL: [PointType; 4] = [
+        PointType::Factorial,
+        PointType::Axial,
+        PointType::Center,
+        PointType::Additional,
+    ];
 
     /// Value of the `point_type` column.
     pub fn name(self) -> &'static str {
@@ -117,6 +124,7 @@ impl PointType {
             PointType::Factorial => "factorial",
             PointType::Axial => "axial",
             PointType::Center => "center",
+            PointType::Additional => "additional",
         }
     }
 }
