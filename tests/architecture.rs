@@ -20,7 +20,12 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("mavpc-case1967", &["mavpc-numerics", "mavpc-yaml"]),
     (
         "mavpc-reconstruct",
-        &["mavpc-numerics", "mavpc-aero", "mavpc-published", "mavpc-yaml"],
+        &[
+            "mavpc-numerics",
+            "mavpc-aero",
+            "mavpc-published",
+            "mavpc-yaml",
+        ],
     ),
     (
         "mavpc-report",

@@ -243,7 +243,11 @@ fn design_points(
                 .iter()
                 .position(|f| f.column() == column.as_str())
                 .ok_or_else(|| {
-                    truth_error(file, format!("design.extra_runs[{i}].{column}"), "not a factor")
+                    truth_error(
+                        file,
+                        format!("design.extra_runs[{i}].{column}"),
+                        "not a factor",
+                    )
                 })?;
             p[j] = value;
         }
@@ -347,7 +351,9 @@ fn natural_truth(
             .map(|k| surface.parse_term(k))
             .collect::<Result<Vec<_>, _>>()
             .and_then(|terms| surface.coding_transform(&terms))
-            .map_err(|e| truth_error(file, format!("coefficients.{}", c.symbol()), e.to_string()))?;
+            .map_err(|e| {
+                truth_error(file, format!("coefficients.{}", c.symbol()), e.to_string())
+            })?;
         responses.push(ResponseTruth {
             family: truth.family,
             coefficient: c,

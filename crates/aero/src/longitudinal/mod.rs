@@ -17,12 +17,12 @@ mod scaling;
 pub use assignment::min_cost_assignment;
 pub use intensity_polynomial::IntensityPolynomial;
 pub use linearization::{polynomial_derivative_at, tangent_linearization};
-pub use moment_trim::{moment_trim, MomentTrim};
 pub use modes::{
     find_phugoid_split, modal_sweep, mode_shape, phugoid_discriminant, track_modes,
     unwrap_phase_deg, ModalSweep, ModeRole, ModeShape, PhugoidSplit, RelativeComponent,
     TrackedBranch,
 };
+pub use moment_trim::{moment_trim, MomentTrim};
 pub use response_derivatives::{CoefficientSurface, SurfaceTerm, TunnelCoefficients};
 pub use scaling::{
     scale_avl_model, trim_alpha_from_avl, AlphaDotCoupling, AvlScaling, ScaledEntry,

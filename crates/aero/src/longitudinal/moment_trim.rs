@@ -167,7 +167,10 @@ mod tests {
                 "{e}"
             );
             let text = e.to_string();
-            assert!(text.contains("α = -8…8°") && text.contains("Eq 6-24"), "{text}");
+            assert!(
+                text.contains("α = -8…8°") && text.contains("Eq 6-24"),
+                "{text}"
+            );
         }
     }
 
