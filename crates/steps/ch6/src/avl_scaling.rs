@@ -190,7 +190,7 @@ impl Step for AvlRatioScaling {
         let tunnel = TunnelCoefficients::from_models(&regression.models, &p.drop_terms)
             .map_err(|e| anyhow::anyhow!("input `regression`: {e}"))?;
         let conventions = scaling_conventions(p);
-        let (trim, glide) = trim_state(p, &tunnel, &avl, inputs)?;
+        let (trim, glide) = trim_state(p, &tunnel, &avl, inputs, &regression.data_note)?;
         let scaling = scale_avl_model(&avl.longitudinal, &tunnel, &trim, &conventions)
             .map_err(|e| anyhow::anyhow!("{}: {e}", file.path))?;
         let settings = settings(p, &trim, glide.as_ref(), &conventions);
@@ -316,6 +316,7 @@ fn trim_state(
     tunnel: &TunnelCoefficients,
     avl: &AvlModel,
     inputs: &Inputs,
+    data_note: &str,
 ) -> anyhow::Result<(TrimState, Option<MomentTrim>)> {
     let derived = |alpha_rad: f64, [cl, cd, cm]: [f64; 3]| TrimState {
         alpha_rad,
@@ -343,7 +344,7 @@ fn trim_state(
             (derived(alpha, coefficients), None)
         }
         TrimSource::MomentTrim => {
-            let glide = surface_moment_trim(p, tunnel, inputs)?;
+            let glide = surface_moment_trim(p, tunnel, inputs, data_note)?;
             let coefficients = [
                 glide.lift_coefficient,
                 glide.drag_coefficient,
@@ -356,11 +357,13 @@ fn trim_state(
 
 /// The moment trim of the regression's own surfaces (Eq 6-22…6-24), which
 /// is an angle in the regression's degrees: only per-radian slopes put it
-/// back into the per-degree polynomials as that angle.
+/// back into the per-degree polynomials as that angle. An error names the
+/// input and, through `data_note`, the data file.
 fn surface_moment_trim(
     p: &AvlScalingParams,
     tunnel: &TunnelCoefficients,
     inputs: &Inputs,
+    data_note: &str,
 ) -> anyhow::Result<MomentTrim> {
     anyhow::ensure!(
         p.slope_units == SlopeUnits::PerRadian,
@@ -372,7 +375,7 @@ fn surface_moment_trim(
     moment_trim(tunnel).map_err(|e| {
         let regression = inputs.artifacts("regression");
         let source = regression.first().map_or("", |a| a.reference.as_str());
-        anyhow::anyhow!("`trim: moment_trim`, input `regression` ({source}): {e}")
+        anyhow::anyhow!("`trim: moment_trim`, input `regression` ({source}; {data_note}): {e}")
     })
 }
 
@@ -829,8 +832,9 @@ mod tests {
         // CM slope made positive (−0.0435 + 0.1 per deg): no stable zero.
         let e = chain(&dir, &moment_trimmed()).unwrap_err().to_string();
         assert!(
-            e.contains("input `regression` (dynamic_sweep.model)")
-                && e.contains("no zero with negative slope in the tested range α = -10…10°"),
+            e.contains(
+                "input `regression` (dynamic_sweep.model; Computed from data/tunnel/sweep.csv.)"
+            ) && e.contains("no zero with negative slope in the tested range α = -10…10°"),
             "{e}"
         );
         std::fs::remove_dir_all(dir).ok();
