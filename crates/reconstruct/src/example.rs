@@ -21,7 +21,7 @@
 //! the stepwise regression keeps exactly the true terms when each stands well
 //! above its standard error.
 
-use super::csv::{dynamic_runs_with_banner, format_significant};
+use super::csv::{dynamic_runs_with_banner, format_shortest_significant};
 use super::dynamic_data::{
     runs_from_plan, DynamicNoise, DynamicTruth, NoiseKind, PlannedRun, ResponseTruth, RunPlan,
     TunnelFlow,
@@ -375,7 +375,7 @@ fn natural_truth(
 fn banner(truth: &ExampleTruth, runs: &[PlannedRun]) -> Vec<String> {
     let count = |t: PointType| runs.iter().filter(|r| r.point_type == t).count();
     let replicates = truth.design.replicates.len();
-    let sigma = |c| format_significant(*truth.noise.get(c), 6);
+    let sigma = |c| format_shortest_significant(*truth.noise.get(c), 6);
     vec![
         "SYNTHETIC EXAMPLE DATA - NOT MEASUREMENTS".to_owned(),
         truth.title.clone(),
