@@ -295,6 +295,7 @@ impl Pipeline {
                 .collect(),
             root,
         };
+        let key_lines = mavpc_yaml::KeyLines::new(text);
         let mut steps = Vec::with_capacity(prepared.len());
         for (index, ((name, step), (kind, p))) in raw.steps.0.iter().zip(prepared).enumerate() {
             let inputs = bind_inputs(&at, &referents, index, name, step, kind)?;
@@ -308,7 +309,7 @@ impl Pipeline {
                 outputs: p.outputs,
                 inputs,
                 run: p.run,
-                line: mavpc_yaml::locate(text, &["steps", name]),
+                line: key_lines.line(&["steps", name]),
             });
         }
         let order = execution_order(&at, &steps)?;
@@ -372,7 +373,7 @@ impl Locator<'_> {
     fn error(&self, kind: ConfigErrorKind, key: &[&str], message: String) -> ConfigError {
         ConfigError {
             file: self.file.to_owned(),
-            line: mavpc_yaml::locate(self.text, key),
+            line: mavpc_yaml::KeyLines::new(self.text).line(key),
             column: None,
             key: key.join("."),
             kind,
@@ -785,7 +786,9 @@ fn normalize(p: &str) -> String {
 /// its second definition), with the line of its first definition.
 fn duplicate_step(text: &str, file: &str, e: &mavpc_yaml::YamlError) -> Option<ConfigError> {
     let name = e.duplicate_key.as_deref()?;
-    let first = mavpc_yaml::locate_exact(text, &["steps", name]).filter(|&l| Some(l) != e.line)?;
+    let first = mavpc_yaml::KeyLines::new(text)
+        .exact(&["steps", name])
+        .filter(|&l| Some(l) != e.line)?;
     Some(ConfigError {
         file: file.to_owned(),
         line: e.line,

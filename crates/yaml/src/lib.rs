@@ -153,7 +153,7 @@ impl<'de, V: Deserialize<'de>> Deserialize<'de> for OrderedMap<V> {
 pub struct JsonImage(pub serde_json::Value);
 
 /// The shape of a document with the position of every mapping key, read by
-/// the parser itself (no line scanning): what [`locate`] walks.
+/// the parser itself (no line scanning): what [`KeyLines`] walks.
 #[derive(Debug, Default)]
 enum KeyTree {
     Mapping(Vec<(Spanned<String>, KeyTree)>),
@@ -252,26 +252,31 @@ impl KeyTree {
     }
 }
 
-/// The line (1-based) of the key at `path` in a YAML document, for semantic
-/// errors the parser cannot place (unknown step kind, missing file, cycle).
-/// Numeric path segments index sequences; when the full path is not found,
-/// the line of the deepest key found on the way is returned. A repeated key
-/// is located at its first occurrence.
-pub fn locate(text: &str, path: &[&str]) -> Option<usize> {
-    key_tree(text)?.line_of(path).0
-}
+/// The line (1-based) of every mapping key of a YAML document, read once,
+/// for semantic errors the parser cannot place (unknown step kind, missing
+/// file, cycle). A document that does not parse has no lines.
+pub struct KeyLines(Option<KeyTree>);
 
-/// The line (1-based) of the first occurrence of the key at `path`, only if
-/// the document has that whole path.
-pub fn locate_exact(text: &str, path: &[&str]) -> Option<usize> {
-    match key_tree(text)?.line_of(path) {
-        (line, true) => line,
-        (_, false) => None,
+impl KeyLines {
+    pub fn new(text: &str) -> Self {
+        Self(serde_saphyr::from_str_with_options(text, options(DuplicateKeyPolicy::FirstWins)).ok())
     }
-}
 
-fn key_tree(text: &str) -> Option<KeyTree> {
-    serde_saphyr::from_str_with_options(text, options(DuplicateKeyPolicy::FirstWins)).ok()
+    /// The line of the key at `path`. Numeric path segments index sequences;
+    /// when the full path is not found, the line of the deepest key found on
+    /// the way is returned. A repeated key is located at its first occurrence.
+    pub fn line(&self, path: &[&str]) -> Option<usize> {
+        self.0.as_ref()?.line_of(path).0
+    }
+
+    /// The line of the first occurrence of the key at `path`, only if the
+    /// document has that whole path.
+    pub fn exact(&self, path: &[&str]) -> Option<usize> {
+        match self.0.as_ref()?.line_of(path) {
+            (line, true) => line,
+            (_, false) => None,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -295,22 +300,26 @@ steps:
 
     #[test]
     fn locates_keys_by_path() {
-        assert_eq!(locate(DOC, &["steps", "alpha", "params", "order"]), Some(6));
-        assert_eq!(locate(DOC, &["steps", "beta", "kind"]), Some(8));
+        let keys = KeyLines::new(DOC);
+        assert_eq!(keys.line(&["steps", "alpha", "params", "order"]), Some(6));
+        assert_eq!(keys.line(&["steps", "beta", "kind"]), Some(8));
         // A sequence index is not a key: the enclosing key's line.
         assert_eq!(
-            locate(DOC, &["steps", "beta", "inputs", "data", "0"]),
+            keys.line(&["steps", "beta", "inputs", "data", "0"]),
             Some(10)
         );
         // Flow style is located by the parser too.
-        assert_eq!(locate(DOC, &["steps", "beta", "params", "sigma"]), Some(12));
+        assert_eq!(keys.line(&["steps", "beta", "params", "sigma"]), Some(12));
         // A missing key: the deepest key found.
-        assert_eq!(locate(DOC, &["steps", "beta", "params", "nu"]), Some(12));
-        assert_eq!(locate(DOC, &["nothing"]), None);
-        assert_eq!(locate_exact(DOC, &["steps", "beta", "params", "nu"]), None);
-        assert_eq!(locate_exact(DOC, &["steps", "beta"]), Some(7));
+        assert_eq!(keys.line(&["steps", "beta", "params", "nu"]), Some(12));
+        assert_eq!(keys.line(&["nothing"]), None);
+        assert_eq!(keys.exact(&["steps", "beta", "params", "nu"]), None);
+        assert_eq!(keys.exact(&["steps", "beta"]), Some(7));
         // A repeated key: its first occurrence.
-        assert_eq!(locate("a:\n  x: 1\nb: 2\na: 3\n", &["a"]), Some(1));
+        assert_eq!(
+            KeyLines::new("a:\n  x: 1\nb: 2\na: 3\n").line(&["a"]),
+            Some(1)
+        );
     }
 
     #[test]
